@@ -19,6 +19,7 @@ add_library(strand_core SHARED
   sweep.cpp
   linalg/linear_solver.cpp
   linalg/klu_solver.cpp
+  linalg/banded_lu_solver.cpp
   linalg/umfpack_solver.cpp
   linalg/cholmod_solver.cpp
   linalg/eigen_sparselu_solver.cpp
@@ -44,3 +45,12 @@ target_link_libraries(strand_core
   PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json Boost::headers
   PRIVATE SuiteSparse::SuiteSparse Boost::filesystem strand_geometry_io ${CMAKE_DL_LIBS} strand_warnings)
 set_target_properties(strand_core PROPERTIES OUTPUT_NAME strand_core EXPORT_NAME core)  # strand::core when installed
+# Element evaluation and assembly on several threads (run.threads). Optional: without OpenMP
+# (e.g. clang without libomp) the same colored order runs on one thread.
+find_package(OpenMP COMPONENTS CXX)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(strand_core PRIVATE OpenMP::OpenMP_CXX)
+  target_compile_definitions(strand_core PRIVATE STRAND_HAVE_OPENMP)
+else()
+  message(STATUS "OpenMP not found: run.threads > 1 will assemble on one thread")
+endif()

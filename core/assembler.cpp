@@ -1,6 +1,8 @@
 #include "core/assembler.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 
 namespace strand {
 
@@ -55,6 +57,33 @@ std::vector<int> equations(const DofMap& map, std::span<const DofId> dofs) {
   return eqs;
 }
 
+// Greedy coloring of a set's elements by shared free equations (see element_order()). Up to
+// 64 colors are tracked by a bit mask per equation; an element that finds all 64 taken (a node
+// shared by more than 64 elements) goes into a last group that is assembled serially.
+void color_elements(const ElementSet& set, const DofMap& dofs, std::vector<int>& order, std::vector<int>& begin) {
+  constexpr int kMaxColors = Assembler::kUncoloredGroup;
+  std::vector<std::uint64_t> used(static_cast<std::size_t>(dofs.equation_count()), 0);
+  std::vector<int> color(set.elements.size());
+  int colors = 0;
+  for (std::size_t e = 0; e < set.elements.size(); ++e) {
+    std::uint64_t taken = 0;
+    for (DofId d : set.element_dofs(e))
+      if (const int eq = dofs.equation(d); eq >= 0) taken |= used[static_cast<std::size_t>(eq)];
+    const int c = taken == ~std::uint64_t{0} ? kMaxColors : std::countr_one(taken);
+    color[e] = c;
+    colors = std::max(colors, c + 1);
+    if (c == kMaxColors) continue;
+    for (DofId d : set.element_dofs(e))
+      if (const int eq = dofs.equation(d); eq >= 0) used[static_cast<std::size_t>(eq)] |= std::uint64_t{1} << c;
+  }
+  begin.assign(static_cast<std::size_t>(colors) + 1, 0);
+  for (int c : color) ++begin[static_cast<std::size_t>(c) + 1];
+  for (int c = 0; c < colors; ++c) begin[c + 1] += begin[c];
+  order.resize(set.elements.size());
+  std::vector<int> next(begin.begin(), begin.end() - 1);
+  for (std::size_t e = 0; e < set.elements.size(); ++e) order[static_cast<std::size_t>(next[color[e]]++)] = static_cast<int>(e);
+}
+
 }  // namespace
 
 Assembler::Assembler(const Model& model, const DofMap& dofs) {
@@ -81,6 +110,7 @@ Assembler::Assembler(const Model& model, const DofMap& dofs) {
           slots[e * n * n + b * n + a] = eqs[a] >= 0 && eqs[b] >= 0 ? slot_of(pattern_, eqs[a], eqs[b]) : -1;
     }
     element_slots_.push_back(std::move(slots));
+    color_elements(set, dofs, element_order_.emplace_back(), color_begin_.emplace_back());
   }
   for (const auto& f : model.forces) {
     const Coupling& c = f.controller->coupling();

@@ -23,11 +23,23 @@ class Assembler {
   /// Value slots of force provider c: column-major acts×senses, -1 where fixed.
   std::span<const int> force_slots(std::size_t c) const { return force_slots_[c]; }
 
+  /// The elements of set s in assembly order, grouped by color: no two elements of one color
+  /// share a free equation, so a color's elements may be assembled concurrently. Color k is
+  /// element_order(s)[color_begin(s)[k] .. color_begin(s)[k + 1]). Greedy coloring in element
+  /// order (a chain gets two colors: even and odd elements).
+  std::span<const int> element_order(std::size_t set) const { return element_order_[set]; }
+  std::span<const int> color_begin(std::size_t set) const { return color_begin_[set]; }
+  /// Index of the last group, for elements that found all 64 colors taken (a node shared by
+  /// more than 64 elements): its elements may share equations and are assembled serially.
+  static constexpr int kUncoloredGroup = 64;
+
  private:
   SparseMatrix pattern_;
   std::vector<std::size_t> element_block_;
   std::vector<std::vector<int>> element_slots_;
   std::vector<std::vector<int>> force_slots_;
+  std::vector<std::vector<int>> element_order_;
+  std::vector<std::vector<int>> color_begin_;
 };
 
 }  // namespace strand

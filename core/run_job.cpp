@@ -61,7 +61,7 @@ RunReport run_job(Scenario& scenario, const std::filesystem::path& out_dir, cons
     if (fs::exists(out_dir / name) && !options.force)
       throw Error(out_dir.string() + ": already holds results (" + name + "); use --force to overwrite");
 
-  System system(scenario.model, scenario.run.solver);
+  System system(scenario.model, scenario.run.solver, scenario.run.threads);
   std::vector<std::string> names;
   for (const auto& p : scenario.output.probes) names.push_back(p.name);
   ProbeCsvWriter csv(out_dir / "probes.csv", names, scenario.output.flush_every);

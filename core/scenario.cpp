@@ -67,6 +67,8 @@ ParamSchema run_schema() {
   s.real("dt_min", "smallest step the step control may cut to (default dt/1024)").positive().optional();
   s.integer("grow_after", "successful steps before a cut step is doubled back").at_least(1).defaults_to(4L);
   s.choice("solver", linear_solver_names(), "linear solver").defaults_to(std::string("auto"));
+  s.integer("threads", "threads that evaluate and assemble the elements (results do not depend on it)")
+      .at_least(1).at_most(256).defaults_to(1L);
   return s;
 }
 
@@ -553,6 +555,7 @@ class ScenarioBuilder final : public BuildContext {
       throw p.error("dt_min", "t_end / dt_min is above 1e12 steps");
     sc_.run.grow_after = static_cast<int>(p.integer("grow_after"));
     sc_.run.solver = p.text("solver");
+    sc_.run.threads = static_cast<int>(p.integer("threads"));
   }
 
   void build_output() {

@@ -22,6 +22,7 @@ struct RunSettings {
   double dt_min = 0.0;          ///< smallest step the step control may cut to
   int grow_after = 4;           ///< successful steps before a cut step is doubled back
   std::string solver = "auto";  ///< linear solver name
+  int threads = 1;              ///< threads for element evaluation and assembly
 };
 
 struct ProbeSpec {

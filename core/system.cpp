@@ -1,16 +1,34 @@
 #include "core/system.hpp"
 
 #include <algorithm>
+#include <exception>
 #include <cmath>
 #include <limits>
 #include <string>
 
 #include "core/error.hpp"
 
+#ifdef STRAND_HAVE_OPENMP
+#include <omp.h>
+#endif
+
 namespace strand {
 
-System::System(Model& model, const std::string& solver)
+namespace {
+
+// Below this many elements in a set, one thread assembles it (a parallel region costs a few µs).
+constexpr std::size_t kParallelMinElements = 2048;
+
+}  // namespace
+
+System::System(Model& model, const std::string& solver, int threads)
     : model_(model), dofs_(model), assembler_(model, dofs_) {
+  if (threads < 1) throw Error("System: threads must be at least 1 (got " + std::to_string(threads) + ")");
+#ifdef STRAND_HAVE_OPENMP
+  threads_ = threads;
+#else
+  threads_ = 1;  // built without OpenMP: the colored order is kept, on one thread
+#endif
   jacobian_ = assembler_.pattern();
   mass_ = assembler_.pattern();
   for (const auto& set : model_.element_sets) {
@@ -42,6 +60,7 @@ System::System(Model& model, const std::string& solver)
     force_scratch_.push_back(std::move(s));
   }
   force_magnitude_ = Vector::Zero(size());
+  force_roundoff_ = Vector::Zero(size());
   eliminated_d_.assign(model_.dof_count(), 0.0);
   eliminated_v_.assign(model_.dof_count(), 0.0);
   eliminated_a_.assign(model_.dof_count(), 0.0);
@@ -58,7 +77,20 @@ System::System(Model& model, const std::string& solver)
   for (Vector* w : {&all_d_, &all_v_, &all_momentum_}) w->setZero(model_.dof_count());
   rotation_equation_.resize(size());
   for (int e = 0; e < size(); ++e) rotation_equation_[e] = dof_axis_[dofs_.dof(e)] == 2;
-  solver_ = make_linear_solver(solver, size(), false);
+  solver_ = make_linear_solver(solver, jacobian_, false);
+  thread_scratch_.assign(static_cast<std::size_t>(threads_ - 1), element_scratch_);
+  for (const auto& set : model_.element_sets) {
+    std::vector<double> sizes(set.elements.size(), 0.0);
+    const std::size_t per = static_cast<std::size_t>(set.nodes_per_element);
+    for (std::size_t e = 0; e < set.elements.size(); ++e)
+      for (std::size_t a = 0; a < per; ++a)
+        for (std::size_t b = a + 1; b < per; ++b)
+          sizes[e] = std::max(sizes[e], (model_.nodes[set.nodes[e * per + a]].position - model_.nodes[set.nodes[e * per + b]].position).norm());
+    element_size_.push_back(std::move(sizes));
+    std::vector<char> rotation(static_cast<std::size_t>(set.dofs_per_element), 0);
+    for (std::size_t a = 0; a < rotation.size() && !set.node_dofs.empty(); ++a) rotation[a] = set.node_dofs[a % set.node_dofs.size()] == "rz";
+    local_rotation_.push_back(std::move(rotation));
+  }
   assemble_mass();
   time_ = std::numeric_limits<double>::quiet_NaN();  // force the first set_time to evaluate
   set_time(0.0);
@@ -87,7 +119,6 @@ void System::assemble_mass() {
   std::vector<int> prescribed_index(model_.dof_count(), -1);
   for (std::size_t i = 0; i < model_.prescribed.size(); ++i) prescribed_index[model_.prescribed[i].dof] = static_cast<int>(i);
   std::vector<Eigen::Triplet<double>> coupling;  // M_fp entries
-  std::vector<Eigen::Triplet<double>> full;      // M over every DOF (energies, momenta)
   for (std::size_t s = 0; s < model_.element_sets.size(); ++s) {
     const auto& set = model_.element_sets[s];
     auto& scratch = element_scratch_[s];
@@ -97,11 +128,8 @@ void System::assemble_mass() {
       const auto slots = assembler_.element_slots(s, e);
       for (std::size_t i = 0; i < slots.size(); ++i)
         if (slots[i] >= 0) values[slots[i]] += scratch.m[i];
-      const auto dofs = set.element_dofs(e);
-      for (std::size_t b = 0; b < n; ++b)
-        for (std::size_t a = 0; a < n; ++a)
-          if (scratch.m[b * n + a] != 0.0) full.emplace_back(dofs[a], dofs[b], scratch.m[b * n + a]);
       if (model_.prescribed.empty()) continue;
+      const auto dofs = set.element_dofs(e);
       for (std::size_t b = 0; b < n; ++b) {
         const int column = prescribed_index[dofs[b]];
         if (column < 0) continue;
@@ -114,8 +142,134 @@ void System::assemble_mass() {
   }
   prescribed_mass_.resize(size(), static_cast<Eigen::Index>(model_.prescribed.size()));
   prescribed_mass_.setFromTriplets(coupling.begin(), coupling.end());
+}
+
+// The mass matrix over every DOF, for energies and momenta only: built on first use, since on a
+// large model it costs as much memory as the Newton matrix.
+void System::build_full_mass() {
+  if (full_mass_built_) return;
+  std::vector<Eigen::Triplet<double>> full;
+  for (std::size_t s = 0; s < model_.element_sets.size(); ++s) {
+    const auto& set = model_.element_sets[s];
+    auto& scratch = element_scratch_[s];
+    const std::size_t n = set.dofs_per_element;
+    for (std::size_t e = 0; e < set.elements.size(); ++e) {
+      set.elements[e]->mass(scratch.m);
+      const auto dofs = set.element_dofs(e);
+      for (std::size_t b = 0; b < n; ++b)
+        for (std::size_t a = 0; a < n; ++a)
+          if (scratch.m[b * n + a] != 0.0) full.emplace_back(dofs[a], dofs[b], scratch.m[b * n + a]);
+    }
+  }
   full_mass_.resize(model_.dof_count(), model_.dof_count());
   full_mass_.setFromTriplets(full.begin(), full.end());
+  full_mass_built_ = true;
+}
+
+void System::start_jacobian(double mass) {
+  double* values = jacobian_.valuePtr();
+  const double* m = mass_.valuePtr();
+  const Eigen::Index count = jacobian_.nonZeros();
+  if (mass == 0.0) {
+    std::fill(values, values + count, 0.0);
+    return;
+  }
+#pragma omp parallel for simd num_threads(threads_) if (threads_ > 1 && count > 65536) schedule(static)
+  for (Eigen::Index i = 0; i < count; ++i) values[i] = mass * m[i];
+}
+
+void System::add_stiffness_magnitude(std::size_t s, std::size_t e, std::span<const double> k) {
+  const std::size_t n = static_cast<std::size_t>(model_.element_sets[s].dofs_per_element);
+  const auto element_dofs = model_.element_sets[s].element_dofs(e);
+  const double h = element_size_[s][e];
+  const auto& rotation = local_rotation_[s];
+  for (std::size_t a = 0; a < n; ++a) {
+    const int eq = dofs_.equation(element_dofs[a]);
+    if (eq < 0) continue;
+    double sum = 0.0;
+    for (std::size_t b = 0; b < n; ++b) sum += std::abs(k[b * n + a]) * (rotation[b] ? 1.0 : h);
+    force_roundoff_[eq] += std::numeric_limits<double>::epsilon() * sum;
+  }
+}
+
+void System::add_element(std::size_t s, std::size_t e, ElementScratch& x, const Vector& d, const Vector& v,
+                         Vector& force, const MatrixCoefficients* coefficients) {
+  const auto& set = model_.element_sets[s];
+  const std::size_t n = set.dofs_per_element;
+  const auto element_dofs = set.element_dofs(e);
+  for (std::size_t a = 0; a < n; ++a) {
+    const DofId dof = element_dofs[a];
+    const int eq = dofs_.equation(dof);
+    x.d[a] = eq >= 0 ? d[eq] : eliminated_d_[dof];
+    x.v[a] = eq >= 0 ? v[eq] : eliminated_v_[dof];
+  }
+  ElementEvaluation eval{x.d, x.v, x.p, {}, {}};
+  if (coefficients) {
+    eval.k = x.k;
+    if (set.velocity_dependent) eval.c = x.c;
+  }
+  set.elements[e]->evaluate(eval);
+  for (std::size_t a = 0; a < n; ++a) {
+    const int eq = dofs_.equation(element_dofs[a]);
+    if (eq < 0) continue;
+    force[eq] -= x.p[a];
+    force_magnitude_[eq] += std::abs(x.p[a]);
+  }
+  if (!coefficients) return;
+  add_stiffness_magnitude(s, e, x.k);
+  double* values = jacobian_.valuePtr();
+  const auto slots = assembler_.element_slots(s, e);
+  const double stiffness = coefficients->stiffness, damping = coefficients->damping;
+  if (set.velocity_dependent) {
+    for (std::size_t i = 0; i < n * n; ++i)
+      if (slots[i] >= 0) values[slots[i]] += stiffness * x.k[i] + damping * x.c[i];
+  } else {
+    for (std::size_t i = 0; i < n * n; ++i)
+      if (slots[i] >= 0) values[slots[i]] += stiffness * x.k[i];
+  }
+}
+
+void System::add_element_set(std::size_t s, const Vector& d, const Vector& v, Vector& force,
+                             const MatrixCoefficients* coefficients) {
+  const auto order = assembler_.element_order(s);
+  if (threads_ == 1 || order.size() < kParallelMinElements) {
+    // Element order: one thread gives bitwise the results of the serial code before threads.
+    const std::size_t count = model_.element_sets[s].elements.size();
+    for (std::size_t e = 0; e < count; ++e) add_element(s, e, element_scratch_[s], d, v, force, coefficients);
+    return;
+  }
+#ifdef STRAND_HAVE_OPENMP
+  // No two elements of a color touch the same equation, so a color's elements run on any
+  // thread and every matrix and force entry receives its contributions in color order,
+  // whatever the number of threads: results are bitwise the same for every threads >= 2
+  // (they differ from threads = 1, which adds in element order, in the last bits).
+  const auto begin = assembler_.color_begin(s);
+  const int colors = static_cast<int>(begin.size()) - 1;
+  std::exception_ptr failure;
+#pragma omp parallel num_threads(threads_)
+  {
+    const int thread = omp_get_thread_num();
+    ElementScratch& x = thread == 0 ? element_scratch_[s] : thread_scratch_[static_cast<std::size_t>(thread - 1)][s];
+    const auto guarded = [&](int first, int last) {
+      try {
+        for (int i = first; i < last; ++i) add_element(s, static_cast<std::size_t>(order[i]), x, d, v, force, coefficients);
+      } catch (...) {
+#pragma omp critical(strand_assembly_failure)
+        if (!failure) failure = std::current_exception();
+      }
+    };
+    for (int c = 0; c < colors; ++c) {
+      if (c == Assembler::kUncoloredGroup) {  // its elements may share equations: one thread
+#pragma omp single
+        guarded(begin[c], begin[c + 1]);
+        continue;
+      }
+#pragma omp for schedule(static)
+      for (int i = begin[c]; i < begin[c + 1]; ++i) guarded(i, i + 1);
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+#endif
 }
 
 void System::evaluate(double t, const Vector& d, const Vector& v, Vector& force,
@@ -123,50 +277,15 @@ void System::evaluate(double t, const Vector& d, const Vector& v, Vector& force,
   set_time(t);
   force.setZero(size());
   force_magnitude_.setZero();
-  double* values = jacobian_.valuePtr();
-  if (coefficients) std::fill(values, values + jacobian_.nonZeros(), 0.0);
-
-  for (std::size_t s = 0; s < model_.element_sets.size(); ++s) {
-    const auto& set = model_.element_sets[s];
-    auto& x = element_scratch_[s];
-    const std::size_t n = set.dofs_per_element;
-    ElementEvaluation eval{x.d, x.v, x.p, {}, {}};
-    if (coefficients) {
-      eval.k = x.k;
-      if (set.velocity_dependent) eval.c = x.c;
-    }
-    for (std::size_t e = 0; e < set.elements.size(); ++e) {
-      const auto element_dofs = set.element_dofs(e);
-      for (std::size_t a = 0; a < n; ++a) {
-        const DofId dof = element_dofs[a];
-        const int eq = dofs_.equation(dof);
-        x.d[a] = eq >= 0 ? d[eq] : eliminated_d_[dof];
-        x.v[a] = eq >= 0 ? v[eq] : eliminated_v_[dof];
-      }
-      set.elements[e]->evaluate(eval);
-      for (std::size_t a = 0; a < n; ++a) {
-        const int eq = dofs_.equation(element_dofs[a]);
-        if (eq < 0) continue;
-        force[eq] -= x.p[a];
-        force_magnitude_[eq] += std::abs(x.p[a]);
-      }
-      if (!coefficients) continue;
-      const auto slots = assembler_.element_slots(s, e);
-      for (std::size_t i = 0; i < n * n; ++i) {
-        if (slots[i] < 0) continue;
-        double value = coefficients->stiffness * x.k[i];
-        if (set.velocity_dependent) value += coefficients->damping * x.c[i];
-        values[slots[i]] += value;
-      }
-    }
+  if (coefficients) {
+    force_roundoff_.setZero();
+    start_jacobian(coefficients->mass);
   }
+  for (std::size_t s = 0; s < model_.element_sets.size(); ++s) add_element_set(s, d, v, force, coefficients);
   for (std::size_t c = 0; c < model_.forces.size(); ++c) add_force_provider(c, t, d, v, force, coefficients);
   add_prescribed_inertia(force);
-  if (coefficients && coefficients->mass != 0.0) {
-    const double* m = mass_.valuePtr();
-    for (Eigen::Index i = 0; i < jacobian_.nonZeros(); ++i) values[i] += coefficients->mass * m[i];
-  }
   force_magnitude_norm_ = force_magnitude_.norm();
+  if (coefficients) force_roundoff_norm_ = force_roundoff_.norm();
 }
 
 void System::gather(std::size_t c, const Vector& d, const Vector& v, ForceScratch& s) const {
@@ -291,7 +410,10 @@ void System::evaluate_algorithmic(double t0, double t1, const Vector& d0, const 
   force.setZero(size());
   force_magnitude_.setZero();
   double* values = jacobian_.valuePtr();
-  if (coefficients) std::fill(values, values + jacobian_.nonZeros(), 0.0);
+  if (coefficients) {
+    force_roundoff_.setZero();
+    std::fill(values, values + jacobian_.nonZeros(), 0.0);
+  }
 
   for (std::size_t s = 0; s < model_.element_sets.size(); ++s) {
     const auto& set = model_.element_sets[s];
@@ -313,6 +435,7 @@ void System::evaluate_algorithmic(double t0, double t1, const Vector& d0, const 
         force_magnitude_[eq] += std::abs(x.p[a]);
       }
       if (!coefficients) continue;
+      add_stiffness_magnitude(s, e, x.k);
       const auto slots = assembler_.element_slots(s, e);
       for (std::size_t i = 0; i < n * n; ++i)
         if (slots[i] >= 0) values[slots[i]] += coefficients->stiffness * x.k[i];
@@ -340,6 +463,7 @@ void System::evaluate_algorithmic(double t0, double t1, const Vector& d0, const 
     }
   }
   force_magnitude_norm_ = force_magnitude_.norm();
+  if (coefficients) force_roundoff_norm_ = force_roundoff_.norm();
 }
 
 void System::algorithmic_increment(const Vector& d0, const Vector& d1, Vector& dq) const {
@@ -357,6 +481,7 @@ void System::all_dof_values(const Vector& eq_values, int derivative, Vector& out
 double System::kinetic_energy(double t, const Vector& v) {
   set_time(t);
   all_dof_values(v, 1, all_v_);
+  build_full_mass();
   all_momentum_.noalias() = full_mass_ * all_v_;
   return 0.5 * all_v_.dot(all_momentum_);
 }
@@ -381,6 +506,7 @@ System::Momenta System::momenta(double t, const Vector& d, const Vector& v) {
   set_time(t);
   all_dof_values(d, 0, all_d_);
   all_dof_values(v, 1, all_v_);
+  build_full_mass();
   all_momentum_.noalias() = full_mass_ * all_v_;  // (M v) per DOF
   Momenta out;
   for (std::size_t i = 0; i < model_.nodes.size(); ++i) {

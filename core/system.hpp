@@ -25,8 +25,11 @@ struct MatrixCoefficients {
 
 class System {
  public:
-  /// solver: a linear solver name ("auto", "klu", ...).
-  System(Model& model, const std::string& solver);
+  /// solver: a linear solver name ("auto", "klu", ...); threads: how many threads evaluate
+  /// and assemble the elements (sets of 2048 elements or more; the sums are then taken in
+  /// color order, Assembler::element_order: bitwise equal for every threads >= 2, equal to
+  /// threads = 1 up to round-off).
+  System(Model& model, const std::string& solver, int threads = 1);
 
   int size() const { return dofs_.equation_count(); }
   const Model& model() const { return model_; }
@@ -40,6 +43,12 @@ class System {
   /// A round-off yardstick for force: the norm of the sums of |contributions| per equation
   /// from the last evaluate(). A residual below ~1e-13 of it cannot be resolved further.
   double force_magnitude() const { return force_magnitude_norm_; }
+  /// The round-off of the internal forces from the last evaluate() that assembled the tangent:
+  /// the norm over the equations of ε Σ_b |∂p_a/∂d_b|·h_b, h_b the element's size for a
+  /// translation and 1 for a rotation — the force a relative error ε of the element's geometry
+  /// makes (strains are measured from 1: ε·EA near rest, where Σ|p| is small, and growing like
+  /// √n with the number of equations). Newton uses it to tell a residual it cannot reduce.
+  double force_roundoff() const { return force_roundoff_norm_; }
 
   const SparseMatrix& jacobian() const { return jacobian_; }
   /// Numeric factorization of jacobian(); false when singular.
@@ -115,6 +124,15 @@ class System {
   void add_force_provider(std::size_t c, double t, const Vector& d, const Vector& v, Vector& force,
                           const MatrixCoefficients* coefficients);
   void gather(std::size_t c, const Vector& d, const Vector& v, ForceScratch& s) const;
+  /// Adds the internal forces (and, with coefficients, tangents) of element set s, color by color.
+  void add_element_set(std::size_t s, const Vector& d, const Vector& v, Vector& force,
+                       const MatrixCoefficients* coefficients);
+  void add_element(std::size_t s, std::size_t e, ElementScratch& x, const Vector& d, const Vector& v,
+                   Vector& force, const MatrixCoefficients* coefficients);
+  /// Adds ε Σ_b |k_ab|·h_b of element e of set s to the per-equation round-off (force_roundoff()).
+  void add_stiffness_magnitude(std::size_t s, std::size_t e, std::span<const double> k);
+  /// jacobian() values = mass·M (every entry written), the start of an assembly.
+  void start_jacobian(double mass);
   void set_step_motions(double t0, double t1);
   /// Every DOF's value (derivative 0) or rate (1) at the current time, fixed DOFs zero.
   void all_dof_values(const Vector& eq_values, int derivative, Vector& out) const;
@@ -150,6 +168,16 @@ class System {
   SparseMatrix full_mass_;
   std::vector<int> dof_axis_;
   Vector all_d_, all_v_, all_momentum_;
+  int threads_ = 1;
+  std::vector<std::vector<ElementScratch>> thread_scratch_;  // [thread − 1][set]
+  bool full_mass_built_ = false;
+  // Per element set: the length scale of each local DOF per element (element size for
+  // translations, 1 for rotations), for the round-off yardstick.
+  std::vector<std::vector<double>> element_size_;   // per set, per element
+  std::vector<std::vector<char>> local_rotation_;   // per set, per local DOF
+  Vector force_roundoff_;
+  double force_roundoff_norm_ = 0.0;
+  void build_full_mass();
 };
 
 }  // namespace strand

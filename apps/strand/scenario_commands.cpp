@@ -73,7 +73,7 @@ int run_command(const ScenarioArgs& args, const RunCommandOptions& run_options) 
 int validate_command(const ScenarioArgs& args) {
   Registry registry;
   Scenario scenario = load_scenario(args, registry);
-  System system(scenario.model, scenario.run.solver);  // checks the pattern and solver name too
+  System system(scenario.model, scenario.run.solver, scenario.run.threads);  // checks the pattern and solver name too
   std::cout << args.file << ": valid (" << scenario.model.nodes.size() << " nodes, " << system.size()
             << " equations, " << scenario.model.forces.size() << " controllers/loads, "
             << scenario.output.probes.size() << " probes)\n";

@@ -1,6 +1,7 @@
 #include "core/linalg/linear_solver.hpp"
 
 #include "core/error.hpp"
+#include "core/linalg/banded_lu_solver.hpp"
 #include "core/linalg/cholmod_solver.hpp"
 #include "core/linalg/dense_lu_solver.hpp"
 #include "core/linalg/eigen_sparselu_solver.hpp"
@@ -23,10 +24,20 @@ namespace {
 // dense would win up to n ~ 9-12.
 constexpr int kDenseThreshold = 1;
 
+// "auto" picks the banded LU when its storage, (2 kl + ku + 1) per column, is at most this
+// many times the pattern's nonzeros.
+constexpr double kBandedStorageRatio = 3.0;
+
+bool prefer_banded(const SparseMatrix& pattern) {
+  const Bandwidth band = bandwidth_of(pattern);
+  const double band_entries = (2.0 * band.lower + band.upper + 1.0) * static_cast<double>(pattern.rows());
+  return band_entries <= kBandedStorageRatio * static_cast<double>(pattern.nonZeros());
+}
+
 }  // namespace
 
 std::vector<std::string> linear_solver_names() {
-  return {"auto", "klu", "umfpack", "cholmod", "sparselu", "dense"};
+  return {"auto", "klu", "banded", "umfpack", "cholmod", "sparselu", "dense"};
 }
 
 std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, int size,
@@ -37,6 +48,7 @@ std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, int si
     return std::make_unique<KluSolver>();
   }
   if (name == "klu") return std::make_unique<KluSolver>();
+  if (name == "banded") return std::make_unique<BandedLuSolver>();
   if (name == "umfpack") return std::make_unique<UmfpackSolver>();
   if (name == "cholmod") return std::make_unique<CholmodSolver>();
   if (name == "sparselu") return std::make_unique<EigenSparseLuSolver>();
@@ -46,6 +58,13 @@ std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, int si
   for (const std::string& known : linear_solver_names())
     valid += (valid.empty() ? "" : ", ") + known;
   throw Error("unknown linear solver '" + name + "'; expected one of: " + valid);
+}
+
+std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, const SparseMatrix& pattern,
+                                                 bool symmetric_positive_definite) {
+  const int size = static_cast<int>(pattern.rows());
+  if (name == "auto" && size > kDenseThreshold && prefer_banded(pattern)) return std::make_unique<BandedLuSolver>();
+  return make_linear_solver(name, size, symmetric_positive_definite);
 }
 
 }  // namespace strand

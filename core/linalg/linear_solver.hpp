@@ -13,7 +13,7 @@ namespace strand {
 class LinearSolver {
  public:
   virtual ~LinearSolver() = default;
-  /// Name as used in scenario files ("klu", "umfpack", "cholmod", "sparselu", "dense").
+  /// Name as used in scenario files ("klu", "banded", "umfpack", "cholmod", "sparselu", "dense").
   virtual std::string name() const = 0;
   /// Symbolic analysis (ordering) of A's pattern. Called once per pattern. A must be compressed.
   virtual void analyze(const SparseMatrix& a) = 0;
@@ -31,6 +31,11 @@ std::vector<std::string> linear_solver_names();
 /// symmetric_positive_definite is a hint that only "auto" uses. Throws strand::Error for an
 /// unknown name, listing the valid ones.
 std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, int size,
+                                                 bool symmetric_positive_definite = false);
+
+/// The same, with the matrix pattern known: "auto" then also picks "banded" when the band
+/// holds few more entries than the pattern (see linear_solver.cpp for the measurement).
+std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, const SparseMatrix& pattern,
                                                  bool symmetric_positive_definite = false);
 
 }  // namespace strand

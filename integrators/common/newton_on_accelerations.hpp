@@ -5,10 +5,13 @@
 //
 //   J Δ = R,  iterate ← iterate + λ Δ,
 //
-// the convergence test (residual ratio, or ||R|| below the round-off floor), the
+// the convergence test (residual ratio, ||R|| below the round-off floor, or a round-off
+// plateau: a full update that does not halve an ||R|| already near the internal forces'
+// round-off, System::force_roundoff()), the
 // backtracking line search on ||R|| (λ halved while the full update does not decrease
 // ||R||), the iteration limit and the StepReport. Header-only, no allocation: the residual
 // and the correction are the caller's vectors, sized in start().
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -31,6 +34,11 @@ struct NewtonSettings {
   Criterion criterion = Criterion::initial_ratio;
   /// A residual below roundoff_floor·System::force_magnitude() counts as converged.
   double roundoff_floor = 1e-13;
+  /// A full update that does not halve ||R|| while ||R|| <= plateau_factor·System::force_roundoff()
+  /// ends the iteration as converged at the better iterate: Newton cannot reduce a residual
+  /// made of round-off (near rest, stiff axial members, many equations), while any residual it
+  /// can reduce it at least halves. 0 disables the test.
+  double plateau_factor = 100.0;
   /// Backtracking on ||R|| when a full Newton update does not decrease the residual.
   bool line_search = true;
   int max_line_search_cuts = 8;
@@ -81,6 +89,15 @@ StepReport solve_newton(System& system, const NewtonSettings& s, const Vector& r
     double length = 1.0;
     move(1.0);
     double trial = residual();
+    if (!(trial < 0.5 * norm) && std::isfinite(trial) && std::min(trial, norm) <= s.plateau_factor * system.force_roundoff()) {
+      if (!(trial < norm)) {
+        move(-1.0);  // keep the better iterate (and its residual in the caller's vector)
+        residual();
+      }
+      report.residual_norms.push_back(std::min(trial, norm));
+      report.message = "stopped at the round-off of the residual";
+      break;
+    }
     for (int cut = 0; s.line_search && cut < s.max_line_search_cuts && !(trial < norm); ++cut) {
       const double back = 0.5 * length;  // retreat by half the current length
       move(-back);

@@ -16,6 +16,9 @@ inline void add_newton_params(ParamSchema& s) {
       .defaults_to(std::string("initial_ratio"));
   s.real("roundoff_floor", "converged when ||R|| is below this times the force magnitude")
       .defaults_to(1e-13).non_negative().below(1e-3);
+  s.real("roundoff_plateau",
+         "converged when a full update does not halve an ||R|| below this times the internal forces' round-off")
+      .defaults_to(100.0).non_negative();
   s.boolean("line_search", "halve the Newton update while it increases ||R||").defaults_to(true);
 }
 
@@ -25,6 +28,7 @@ inline NewtonSettings newton_settings(const Params& p) {
   s.max_iterations = static_cast<int>(p.integer("max_iterations"));
   s.criterion = p.text("criterion") == "successive_ratio" ? Criterion::successive_ratio : Criterion::initial_ratio;
   s.roundoff_floor = p.real("roundoff_floor");
+  s.plateau_factor = p.real("roundoff_plateau");
   s.line_search = p.boolean("line_search");
   return s;
 }

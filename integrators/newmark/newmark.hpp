@@ -6,27 +6,16 @@
 
 #include "core/integrator.hpp"
 #include "core/system.hpp"
+#include "integrators/common/newton_on_accelerations.hpp"
 
 namespace strand::newmark {
-
-/// How a Newton iteration is judged converged.
-enum class Criterion {
-  initial_ratio,     ///< ||R(i)|| <= tol·||R(0)|| (R(0) is the predictor's residual)
-  successive_ratio,  ///< ||R(i+1)|| <= tol·||R(i)|| (the note's literal wording)
-};
 
 struct NewmarkSettings {
   double beta = 0.25;
   double gamma = 0.5;
-  double tolerance = 1e-8;
-  int max_iterations = 20;
-  Criterion criterion = Criterion::initial_ratio;
-  /// A residual below roundoff_floor·(force magnitude) counts as converged: beyond it the
-  /// residual is round-off, whatever the ratio (large systems).
-  double roundoff_floor = 1e-13;
-  /// Backtracking on ||R|| when a full Newton update increases the residual.
-  bool line_search = true;
-  int max_line_search_cuts = 8;
+  /// The Newton iteration shared with hht and generalized_alpha (integrators/common): ratio
+  /// test, round-off floor, line search.
+  alpha_family::NewtonSettings newton;
 };
 
 class NewmarkIntegrator final : public Integrator {

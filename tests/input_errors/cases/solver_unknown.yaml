@@ -1,4 +1,4 @@
-# expect: {file}:36:11 run.solver: expected one of: auto, klu, umfpack, cholmod, sparselu, dense (got 'mumps')
+# expect: {file}:36:11 run.solver: expected one of: auto, klu, banded, umfpack, cholmod, sparselu, dense (got 'mumps')
 format_version: 1
 description: slewing note, closed-loop 90° slew in T = 5 (Figs. 3 and 4)
 model:
