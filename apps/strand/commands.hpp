@@ -80,6 +80,18 @@ struct SweepCommandOptions {
   std::string cutoff;             ///< as for strand stability
 };
 
+/// strand bench newton: the size of the beam, its support, the run and what to print.
+struct BenchNewtonOptions {
+  int elements = 0;
+  int steps = 0;
+  std::string support = "clamped";     ///< clamped (ux, uy, rz fixed at the root) or hinged (ux, uy)
+  std::vector<std::string> overrides;  ///< --set KEY=VALUE on the generated scenario
+  bool json = false;                   ///< one JSON object instead of a line
+  bool print_scenario = false;         ///< print the generated YAML and stop
+  std::string out_dir;                 ///< write probes.csv and run.json here ("" for none)
+  bool force = false;
+};
+
 int plot_command(const PlotArgs& args);
 /// Loads the built-in plugins, the scenario file, its --set overrides and the plugin
 /// directories the scenario names (only those allowed by --allow-plugin or on the search path).
@@ -93,5 +105,9 @@ int plugins_command(bool json, bool markdown);
 int stability_command(const ScenarioArgs& args, const StabilityCommandOptions& options);
 /// kInterrupted when stopped by Ctrl-C (the finished rows are kept); failing points are rows.
 int sweep_command(const SweepCommandOptions& options);
+/// The scenario YAML that bench newton runs (before its --set).
+std::string bench_newton_scenario(const BenchNewtonOptions& options);
+/// kRunFailed (with the JSON still printed) when the run stops early.
+int bench_newton_command(const BenchNewtonOptions& options);
 
 }  // namespace strand::cli

@@ -112,6 +112,27 @@ int main(int argc, char** argv) {
   plot->add_option("--zclasses", plot_args.zclasses,
                    "--map: Z holds classes, named and coloured: VALUE=LABEL[:COLOUR],... e.g. '0=unstable:red,1=stable:green'");
 
+  BenchNewtonOptions bench_options;
+  CLI::App* bench = app.add_subcommand("bench", "benchmarks of the numerics (docs/benchmarks.md)");
+  bench->require_subcommand(1);
+  CLI::App* bench_newton = bench->add_subcommand(
+      "newton", "Newmark-Newton on a clamped SVQ beam of N elements under a harmonic tip force, built in memory");
+  bench_newton->add_option("--elements", bench_options.elements, "number of beam elements N (DOFs: 3N clamped)")
+      ->required()
+      ->check(CLI::Range(1, 10000000));
+  bench_newton->add_option("--steps", bench_options.steps, "number of time steps S (dt = 0.01)")
+      ->required()
+      ->check(CLI::Range(1, 1000000000));
+  bench_newton->add_option("--support", bench_options.support, "root support: clamped or hinged")
+      ->check(CLI::IsMember({"clamped", "hinged"}))
+      ->capture_default_str();
+  bench_newton->add_option("--set", bench_options.overrides,
+                           "override a value of the generated scenario: KEY=VALUE (repeatable; run.solver=klu, ...)");
+  bench_newton->add_flag("--json", bench_options.json, "print one JSON object");
+  bench_newton->add_flag("--print-scenario", bench_options.print_scenario, "print the generated scenario YAML and stop");
+  bench_newton->add_option("--out", bench_options.out_dir, "also write probes.csv and run.json to this folder");
+  bench_newton->add_flag("--force", bench_options.force, "--out: overwrite a folder that already holds results");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -126,6 +147,7 @@ int main(int argc, char** argv) {
     if (*modes) return modes_command(args, modes_options);
     if (*stability) return stability_command(args, stability_options);
     if (*sweep) return sweep_command(sweep_options);
+    if (*bench_newton) return bench_newton_command(bench_options);
   } catch (const strand::Error& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kBadInput;

@@ -1,0 +1,196 @@
+// strand bench newton: a clamped (or hinged) SVQ beam of N elements under a harmonic tip
+// force, built in memory as scenario YAML and stepped with Newmark–Newton through the same
+// machinery as `strand run` (so --set reaches run.solver, integrator.* and any run key).
+// Prints the work done, the wall times and the peak memory; writes no files unless --out.
+#include <sys/resource.h>
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "apps/strand/commands.hpp"
+#include "core/error.hpp"
+#include "core/plugin_loader.hpp"
+#include "core/run_driver.hpp"
+#include "core/run_job.hpp"
+#include "core/scenario.hpp"
+#include "core/system.hpp"
+
+namespace strand::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The beam and its load. Δt = 0.01 is the axial wave's transit time of one element
+// (sqrt(E/ρ) = 100), so the step's matrix M + βΔt²K is mass-dominated at every N.
+constexpr double kBenchElementLength = 1.0;
+constexpr double kBenchTipForce = 100.0;      // F(t) = 100 sin(2π f t)
+constexpr double kBenchForceFrequency = 5.0;  // f, Hz
+constexpr double kBenchDt = 0.01;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// The resident set now (VmRSS) and at its peak (ru_maxrss, the same as VmHWM), in bytes.
+long long current_rss_bytes() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmRSS:", 0) == 0) return std::stoll(line.substr(6)) * 1024;  // "VmRSS:  1234 kB"
+  return -1;
+}
+
+long long peak_rss_bytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<long long>(usage.ru_maxrss) * 1024;  // kilobytes on Linux
+}
+
+// The thread count the run settings hold: run.threads once the core has it, else the single
+// thread every run had before.
+template <typename Settings>
+int threads_of(const Settings& run) {
+  if constexpr (requires { run.threads; })
+    return static_cast<int>(run.threads);
+  else
+    return 1;
+}
+
+// Free DOFs: all DOFs less the eliminated ones (the equation count System will have).
+int free_dofs(const Model& model) {
+  int count = 0;
+  for (DofId d = 0; d < model.dof_count(); ++d) count += model.fixed[d] ? 0 : 1;
+  return count;
+}
+
+}  // namespace
+
+std::string bench_newton_scenario(const BenchNewtonOptions& o) {
+  // The slewing note's beam (apps/scenarios/slewing/open_loop.yaml): E = 10 000, G = 12 000,
+  // A = 1, I = 1/10, ρ = 1, element length 1 (L = 10 at ten elements); the length grows with
+  // N so that every element and the step's conditioning stay the same at every size.
+  std::ostringstream y;
+  y.precision(17);
+  const double length = static_cast<double>(o.elements) * kBenchElementLength;
+  y << "format_version: 1\n"
+    << "description: strand bench newton, " << o.support << " SVQ beam of " << o.elements
+    << " elements under a harmonic tip force\n"
+    << "model:\n"
+    << "  element_sets:\n"
+    << "    - name: beam\n"
+    << "      type: svq_beam2d\n"
+    << "      line: {from: [0, 0], to: [" << length << ", 0], elements: " << o.elements << "}\n"
+    << "      E: 10000\n"
+    << "      G: 12000\n"
+    << "      A: 1\n"
+    << "      I: 0.1\n"
+    << "      rho: 1\n"
+    << "      shear_factor: 1\n"
+    << "      mass: consistent\n"
+    << "constraints:\n"
+    << (o.support == "clamped" ? "  - {type: fixed, node: beam.start}\n"
+                               : "  - {type: fixed, node: beam.start, dofs: [ux, uy]}\n")
+    << "loads:\n"
+    << "  - {type: nodal_force, name: tip, node: beam.end, dof: uy, value: " << kBenchTipForce
+    << ", history: {type: harmonic, frequency: " << kBenchForceFrequency << "}}\n"
+    << "integrator: {type: newmark, beta: 0.25, gamma: 0.5, tolerance: 1.0e-8}\n"
+    << "run: {t_end: " << o.steps * kBenchDt << ", dt: " << kBenchDt << "}\n"
+    << "output:\n"
+    << "  probes:\n"
+    << "    - {name: tip_uy, node: beam.end, dof: uy}\n";
+  return y.str();
+}
+
+int bench_newton_command(const BenchNewtonOptions& o) {
+  const auto started = Clock::now();
+  const long long baseline_rss = current_rss_bytes();
+  if (o.support != "clamped" && o.support != "hinged")
+    throw Error("--support: expected clamped or hinged, got '" + o.support + "'");
+  const std::string yaml = bench_newton_scenario(o);
+  if (o.print_scenario) {
+    std::cout << yaml;
+    return kOk;
+  }
+
+  Registry registry;  // declared first: outlives every object its plugins made
+  load_default_plugins(registry);
+  ScenarioDocument doc = ScenarioDocument::load_string(yaml, "bench-newton.yaml");
+  for (const auto& assignment : o.overrides) doc.apply_override(assignment);
+  Scenario scenario = build_scenario(std::move(doc), registry);
+  const int dofs = free_dofs(scenario.model);
+  const std::string solver_used = make_linear_solver(scenario.run.solver, dofs, false)->name();
+
+  RunReport report;
+  double setup_seconds = 0.0, start_seconds = 0.0;
+  double tip_uy = 0.0;
+  if (o.out_dir.empty()) {
+    System system(scenario.model, scenario.run.solver);
+    setup_seconds = seconds_since(started);
+    const auto loop_started = Clock::now();
+    // The observer's first call comes after the integrator's start (the initial acceleration).
+    const StepObserver observer = [&](const RunReport& so_far, const State&) {
+      if (so_far.steps == 0) start_seconds = seconds_since(loop_started);
+    };
+    report = run_time_loop(scenario, system, [&](const std::vector<double>& row) { tip_uy = row.back(); }, observer);
+  } else {
+    RunJobOptions job;
+    job.force = o.force;
+    setup_seconds = seconds_since(started);
+    report = run_job(scenario, o.out_dir, job);
+  }
+  const double total_seconds = seconds_since(started);
+  const double iterations = static_cast<double>(report.newton_iterations);
+
+  nlohmann::json j;
+  j["benchmark"] = "newton";
+  j["elements"] = o.elements;
+  j["support"] = o.support;
+  j["length"] = static_cast<double>(o.elements) * kBenchElementLength;
+  j["dofs"] = dofs;
+  j["steps"] = report.steps;
+  j["dt"] = scenario.run.dt;
+  j["completed"] = report.completed;
+  if (!report.completed) j["message"] = report.message;
+  j["newton_iterations"] = report.newton_iterations;
+  j["max_newton_iterations_in_a_step"] = report.max_iterations_in_a_step;
+  j["line_search_cuts"] = report.line_search_cuts;
+  j["step_cuts"] = report.cuts.size();
+  j["solver"] = scenario.run.solver;
+  j["solver_used"] = solver_used;
+  j["threads"] = threads_of(scenario.run);
+  j["hardware_threads"] = std::thread::hardware_concurrency();
+  j["overrides"] = o.overrides;
+  j["seconds_total"] = total_seconds;
+  j["seconds_setup"] = setup_seconds;
+  j["seconds_stepping"] = report.stepping_seconds;
+  if (o.out_dir.empty()) {
+    j["seconds_start"] = start_seconds;
+    j["tip_uy"] = tip_uy;
+  }
+  j["ns_per_dof_iteration"] = iterations > 0 ? 1e9 * report.stepping_seconds / (dofs * iterations) : 0.0;
+  const long long peak = peak_rss_bytes();
+  j["peak_rss_bytes"] = peak;
+  j["baseline_rss_bytes"] = baseline_rss;
+  j["bytes_per_dof"] = static_cast<double>(peak) / dofs;
+
+  if (o.json) {
+    std::cout << j.dump() << "\n";
+  } else {
+    std::cout << "bench newton: " << o.elements << " elements, " << dofs << " DOFs, " << report.steps << " steps, "
+              << report.newton_iterations << " Newton iterations, " << solver_used << ", " << threads_of(scenario.run)
+              << " thread(s): stepping " << report.stepping_seconds << " s ("
+              << j["ns_per_dof_iteration"].get<double>() << " ns per DOF and iteration), total " << total_seconds
+              << " s, peak RSS " << peak / (1024.0 * 1024.0) << " MiB (" << j["bytes_per_dof"].get<double>()
+              << " B/DOF)\n";
+  }
+  if (!report.completed) {
+    std::cerr << "error: bench newton: the run stopped early: " << report.message << "\n";
+    return kRunFailed;
+  }
+  return kOk;
+}
+
+}  // namespace strand::cli

@@ -1,0 +1,315 @@
+// Google Benchmark kernels of the Newton iteration's parts, on the beam of `strand bench
+// newton` (docs/benchmarks.md): one SVQ element's force and tangent, every element of a beam
+// of N elements, the assembly of the whole system (System::evaluate), the symbolic analysis,
+// numeric (re)factorization and solve of every linear solver linear_solver_names() lists, and
+// a stream kernel (copy, triad) for the machine's memory bandwidth.
+//
+// Each kernel with an N reports "bytes": a model of the memory traffic one call needs at
+// least (stated at each kernel), so the renderer can set the time against the bandwidth bound
+// bytes / (measured triad bandwidth). Models, not measurements of the traffic.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/linalg/linear_solver.hpp"
+#include "core/plugin_loader.hpp"
+#include "core/scenario.hpp"
+#include "core/system.hpp"
+#include "test_paths.hpp"
+
+namespace {
+
+using strand::Scenario;
+using strand::System;
+using strand::Vector;
+
+// The built-in plugins of this build, loaded as `strand` loads them.
+strand::Registry& registry() {
+  static strand::Registry r = [] {
+    strand::Registry loaded;
+    strand::load_plugin_directory(loaded, STRAND_PLUGIN_DIR);
+    if (!loaded.load_problems.empty()) throw strand::Error("plugins failed to load: " + loaded.load_problems.front());
+    return loaded;
+  }();
+  return r;
+}
+
+// The beam of `strand bench newton` (apps/strand/bench_command.cpp): the slewing note's section,
+// elements of length 1, clamped at x = 0.
+std::unique_ptr<Scenario> beam_scenario(int elements) {
+  std::ostringstream y;
+  y << "format_version: 1\n"
+       "model:\n"
+       "  element_sets:\n"
+       "    - {name: beam, type: svq_beam2d, line: {from: [0, 0], to: ["
+    << elements << ", 0], elements: " << elements
+    << "}, E: 10000, G: 12000, A: 1, I: 0.1, rho: 1, mass: consistent}\n"
+       "constraints:\n"
+       "  - {type: fixed, node: beam.start}\n"
+       "integrator: {type: newmark}\n"
+       "run: {t_end: 1, dt: 0.01}\n";
+  auto doc = strand::ScenarioDocument::load_string(y.str(), "bench-kernels.yaml");
+  return std::make_unique<Scenario>(strand::build_scenario(std::move(doc), registry()));
+}
+
+// Newmark's Newton-matrix coefficients (β = 1/4, γ = 1/2, Δt = 0.01).
+constexpr double kDt = 0.01;
+const strand::MatrixCoefficients kNewmark{1.0, 0.5 * kDt, 0.25 * kDt * kDt};
+
+// A deformed state: every node displaced and rotated by a different amount, so no element
+// sees the reference configuration (where sin and cos could take short cuts).
+Vector deformed(int size, double scale) {
+  Vector d(size);
+  for (int i = 0; i < size; ++i) d[i] = scale * std::sin(0.7 * i + 0.3);
+  return d;
+}
+
+// A beam with its System and its Newton matrix at a deformed state.
+struct Beam {
+  explicit Beam(int elements)
+      : scenario(beam_scenario(elements)), system(scenario->model, "klu"), d(deformed(system.size(), 0.05)),
+        v(deformed(system.size(), 0.5)) {
+    system.evaluate(kDt, d, v, force, &kNewmark);
+  }
+  std::unique_ptr<Scenario> scenario;
+  System system;
+  Vector d, v, force;
+
+  int dofs() const { return system.size(); }
+  double nonzeros() const { return static_cast<double>(system.jacobian().nonZeros()); }
+  // Half bandwidth max |i − j| of the Newton matrix's pattern (5 in node order: 3 DOFs a node).
+  int half_bandwidth() const {
+    const auto& a = system.jacobian();
+    int kd = 0;
+    for (int j = 0; j < a.outerSize(); ++j)
+      for (int p = a.outerIndexPtr()[j]; p < a.outerIndexPtr()[j + 1]; ++p)
+        kd = std::max(kd, std::abs(a.innerIndexPtr()[p] - j));
+    return kd;
+  }
+  // Bytes of band LU factors, n (2 kd + 1) values: what a factorization writes and a solve reads.
+  double factor_bytes() const { return 8.0 * dofs() * (2.0 * half_bandwidth() + 1.0); }
+};
+
+// Google Benchmark calls a kernel several times while it settles the iteration count: the
+// beams are built once a size and kept.
+Beam& beam_of(int elements) {
+  static std::map<int, std::unique_ptr<Beam>> beams;
+  auto& beam = beams[elements];
+  if (!beam) beam = std::make_unique<Beam>(elements);
+  return *beam;
+}
+
+void set_size_counters(benchmark::State& state, const Beam& beam, double bytes) {
+  state.counters["elements"] = static_cast<double>(state.range(0));
+  state.counters["dofs"] = beam.dofs();
+  state.counters["nonzeros"] = beam.nonzeros();
+  state.counters["bytes"] = bytes;
+  state.SetBytesProcessed(static_cast<std::int64_t>(static_cast<double>(state.iterations()) * bytes));
+  // Per DOF and call, in ns: 1 / (iterations · dofs/1e9 / seconds).
+  state.counters["ns_per_dof"] =
+      benchmark::Counter(beam.dofs() / 1e9, benchmark::Counter::kIsIterationInvariantRate |
+                                                benchmark::Counter::kInvert);
+}
+
+// --- one element ------------------------------------------------------------------------------
+
+void element_kernel(benchmark::State& state, bool tangent) {
+  const auto scenario = beam_scenario(1);
+  const strand::Element& element = *scenario->model.element_sets.at(0).elements.at(0);
+  std::vector<double> d{0.01, -0.02, 0.1, 0.03, 0.05, -0.2}, v(6, 0.0), p(6), k(36);
+  strand::ElementEvaluation eval{d, v, p, {}, {}};
+  if (tangent) eval.k = k;
+  for (auto _ : state) {
+    element.evaluate(eval);
+    benchmark::DoNotOptimize(p.data());
+    benchmark::DoNotOptimize(k.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_ElementForceTangent(benchmark::State& state) { element_kernel(state, true); }
+void BM_ElementForce(benchmark::State& state) { element_kernel(state, false); }
+BENCHMARK(BM_ElementForceTangent);
+BENCHMARK(BM_ElementForce);
+
+// --- every element of a beam, alone: no gather, no scatter -------------------------------------
+// Bytes: an element's interface traffic, d in (6), p and k out (6 + 36): 8 · 48 per element.
+
+void BM_ElementsAll(benchmark::State& state) {
+  const Beam& beam = beam_of(static_cast<int>(state.range(0)));
+  const auto& elements = beam.scenario->model.element_sets.at(0).elements;
+  std::vector<double> d{0.01, -0.02, 0.1, 0.03, 0.05, -0.2}, v(6, 0.0), p(6), k(36);
+  const strand::ElementEvaluation eval{d, v, p, k, {}};
+  for (auto _ : state) {
+    for (const auto& element : elements) {
+      element->evaluate(eval);
+      benchmark::DoNotOptimize(k.data());
+    }
+    benchmark::ClobberMemory();
+  }
+  set_size_counters(state, beam, 8.0 * 48.0 * static_cast<double>(elements.size()));
+}
+
+// --- assembly: System::evaluate ----------------------------------------------------------------
+// Bytes with the matrix: the Newton matrix's values written and the mass matrix's read once
+// (16 per nonzero), d and v read and the force written (24 per DOF). Force only: 24 per DOF.
+
+void BM_SystemEvaluate(benchmark::State& state) {
+  Beam& beam = beam_of(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    beam.system.evaluate(kDt, beam.d, beam.v, beam.force, &kNewmark);
+    benchmark::DoNotOptimize(beam.system.jacobian().valuePtr());
+    benchmark::ClobberMemory();
+  }
+  set_size_counters(state, beam, 16.0 * beam.nonzeros() + 24.0 * beam.dofs());
+}
+
+void BM_SystemForce(benchmark::State& state) {
+  Beam& beam = beam_of(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    beam.system.evaluate(kDt, beam.d, beam.v, beam.force);
+    benchmark::DoNotOptimize(beam.force.data());
+    benchmark::ClobberMemory();
+  }
+  set_size_counters(state, beam, 24.0 * beam.dofs());
+}
+
+// --- linear solvers on the beam's Newton matrix -------------------------------------------------
+
+std::unique_ptr<strand::LinearSolver> solver_for(const std::string& name, const Beam& beam) {
+  return strand::make_linear_solver(name, beam.dofs(), false);  // as System makes it
+}
+
+// Symbolic analysis of the pattern (with the solver's construction). Bytes: the pattern read,
+// 4 per nonzero and column.
+void analyze_kernel(benchmark::State& state, const std::string& name) {
+  const Beam& beam = beam_of(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    auto solver = solver_for(name, beam);
+    solver->analyze(beam.system.jacobian());
+    benchmark::DoNotOptimize(solver.get());
+  }
+  set_size_counters(state, beam, 4.0 * (beam.nonzeros() + beam.dofs()));
+}
+
+// Numeric factorization after a first one (KLU's refactorization path, the others afresh), as
+// at every Newton iteration. Bytes: A read (values and row indices, 12 per nonzero) and band LU
+// factors written.
+void factorize_kernel(benchmark::State& state, const std::string& name) {
+  const Beam& beam = beam_of(static_cast<int>(state.range(0)));
+  const auto& a = beam.system.jacobian();
+  auto solver = solver_for(name, beam);
+  solver->analyze(a);
+  if (!solver->factorize(a)) {
+    state.SkipWithError("the beam's Newton matrix was reported singular");
+    return;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(solver->factorize(a));
+  set_size_counters(state, beam, 12.0 * beam.nonzeros() + beam.factor_bytes());
+}
+
+// A solve with the factors. Bytes: band factors read, b read, x written. Also reports the
+// relative residual ||A x − b|| / ||b|| of the solution, a check that the factors are right.
+void solve_kernel(benchmark::State& state, const std::string& name) {
+  const Beam& beam = beam_of(static_cast<int>(state.range(0)));
+  const auto& a = beam.system.jacobian();
+  auto solver = solver_for(name, beam);
+  solver->analyze(a);
+  if (!solver->factorize(a)) {
+    state.SkipWithError("the beam's Newton matrix was reported singular");
+    return;
+  }
+  const Vector b = deformed(beam.dofs(), 1.0);
+  Vector x(beam.dofs());
+  for (auto _ : state) {
+    solver->solve(b, x);
+    benchmark::DoNotOptimize(x.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["rel_residual"] = (a * x - b).norm() / b.norm();
+  set_size_counters(state, beam, beam.factor_bytes() + 16.0 * beam.dofs());
+}
+
+// --- stream: the machine's memory bandwidth ----------------------------------------------------
+// Bytes as STREAM counts them: copy a = b moves 16 per element, triad a = b + s c moves 24.
+
+void BM_StreamCopy(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  std::vector<double> a(n, 0.0), b(n, 1.0);
+  for (auto _ : state) {
+    std::copy(b.begin(), b.end(), a.begin());
+    benchmark::DoNotOptimize(a.data());
+    benchmark::ClobberMemory();
+  }
+  if (a[n - 1] != 1.0) state.SkipWithError("copy gave a wrong result");
+  state.counters["bytes"] = 16.0 * static_cast<double>(n);
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * 16 * n));
+}
+
+void BM_StreamTriad(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  std::vector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
+  const double s = 3.0;
+  for (auto _ : state) {
+    double* __restrict pa = a.data();
+    const double* __restrict pb = b.data();
+    const double* __restrict pc = c.data();
+    for (std::size_t i = 0; i < n; ++i) pa[i] = pb[i] + s * pc[i];
+    benchmark::DoNotOptimize(a.data());
+    benchmark::ClobberMemory();
+  }
+  if (a[n - 1] != 7.0) state.SkipWithError("triad gave a wrong result");
+  state.counters["bytes"] = 24.0 * static_cast<double>(n);
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * 24 * n));
+}
+
+// 4096 doubles stay in L1 (the cache's bandwidth); 2^25 (256 MiB an array, 768 MiB for triad)
+// in no cache (the development VM reports a 480 MiB L3).
+BENCHMARK(BM_StreamCopy)->Arg(1 << 12)->Arg(1 << 25);
+BENCHMARK(BM_StreamTriad)->Arg(1 << 12)->Arg(1 << 25);
+
+// Beam sizes: N = 10 … 10^5 elements (3N DOFs).
+constexpr int kSizes[] = {10, 100, 1000, 10000, 100000};
+// Dense LU is O(n^3): above this many DOFs it would take minutes a size (see the table).
+constexpr int kDenseMaxDofs = 2000;
+
+void register_beam_kernels() {
+  for (const int n : kSizes) {
+    benchmark::RegisterBenchmark("BM_ElementsAll", BM_ElementsAll)->Arg(n)->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark("BM_SystemEvaluate", BM_SystemEvaluate)->Arg(n)->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark("BM_SystemForce", BM_SystemForce)->Arg(n)->Unit(benchmark::kMicrosecond);
+  }
+  for (const std::string& name : strand::linear_solver_names()) {
+    for (const int n : kSizes) {
+      if (name == "dense" && 3 * n > kDenseMaxDofs) continue;
+      benchmark::RegisterBenchmark(("BM_Analyze/" + name).c_str(), analyze_kernel, name)->Arg(n)->Unit(benchmark::kMicrosecond);
+      benchmark::RegisterBenchmark(("BM_Factorize/" + name).c_str(), factorize_kernel, name)->Arg(n)->Unit(benchmark::kMicrosecond);
+      benchmark::RegisterBenchmark(("BM_Solve/" + name).c_str(), solve_kernel, name)->Arg(n)->Unit(benchmark::kMicrosecond);
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    register_beam_kernels();
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+    benchmark::AddCustomContext("dense_max_dofs", std::to_string(kDenseMaxDofs));
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+  } catch (const std::exception& e) {
+    std::cerr << "strand_bench_kernels: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
