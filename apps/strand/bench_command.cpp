@@ -3,6 +3,7 @@
 // machinery as `strand run` (so --set reaches run.solver, integrator.* and any run key).
 // Prints the work done, the wall times and the peak memory; writes no files unless --out.
 #include <sys/resource.h>
+#include <time.h>
 
 #include <chrono>
 #include <fstream>
@@ -41,6 +42,13 @@ long long current_rss_bytes() {
   while (std::getline(status, line))
     if (line.rfind("VmRSS:", 0) == 0) return std::stoll(line.substr(6)) * 1024;  // "VmRSS:  1234 kB"
   return -1;
+}
+
+// CPU time of the whole process (every thread), which sharing the machine does not inflate.
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 long long peak_rss_bytes() {
@@ -120,15 +128,20 @@ int bench_newton_command(const BenchNewtonOptions& o) {
   ScenarioDocument doc = ScenarioDocument::load_string(yaml, "bench-newton.yaml");
   for (const auto& assignment : o.overrides) doc.apply_override(assignment);
   Scenario scenario = build_scenario(std::move(doc), registry);
+  const long long scenario_rss = current_rss_bytes();
   const int dofs = free_dofs(scenario.model);
   const std::string solver_used = make_linear_solver(scenario.run.solver, dofs, false)->name();
 
   RunReport report;
   double setup_seconds = 0.0, start_seconds = 0.0;
   double tip_uy = 0.0;
+  long long system_rss = -1;
+  double cpu_before_stepping = 0.0;
   if (o.out_dir.empty()) {
     System system(scenario.model, scenario.run.solver);
+    system_rss = current_rss_bytes();
     setup_seconds = seconds_since(started);
+    cpu_before_stepping = process_cpu_seconds();
     const auto loop_started = Clock::now();
     // The observer's first call comes after the integrator's start (the initial acceleration).
     const StepObserver observer = [&](const RunReport& so_far, const State&) {
@@ -139,8 +152,10 @@ int bench_newton_command(const BenchNewtonOptions& o) {
     RunJobOptions job;
     job.force = o.force;
     setup_seconds = seconds_since(started);
-    report = run_job(scenario, o.out_dir, job);
+    cpu_before_stepping = process_cpu_seconds();
+    report = run_job(scenario, o.out_dir, job);  // its time includes building the System and writing
   }
+  const double cpu_stepping = process_cpu_seconds() - cpu_before_stepping;
   const double total_seconds = seconds_since(started);
   const double iterations = static_cast<double>(report.newton_iterations);
 
@@ -171,9 +186,17 @@ int bench_newton_command(const BenchNewtonOptions& o) {
     j["tip_uy"] = tip_uy;
   }
   j["ns_per_dof_iteration"] = iterations > 0 ? 1e9 * report.stepping_seconds / (dofs * iterations) : 0.0;
+  // The same with the CPU time of the stepping (all threads), for a machine shared with others.
+  j["cpu_seconds_stepping"] = cpu_stepping;
+  j["cpu_seconds_total"] = process_cpu_seconds();
+  j["cpu_ns_per_dof_iteration"] = iterations > 0 ? 1e9 * cpu_stepping / (dofs * iterations) : 0.0;
   const long long peak = peak_rss_bytes();
   j["peak_rss_bytes"] = peak;
   j["baseline_rss_bytes"] = baseline_rss;
+  // Where the memory goes: the resident set after the scenario (model, elements) was built and
+  // after the System (pattern, matrices, scratch), before any factorization.
+  j["rss_after_scenario_bytes"] = scenario_rss;
+  if (system_rss >= 0) j["rss_after_system_bytes"] = system_rss;
   j["bytes_per_dof"] = static_cast<double>(peak) / dofs;
 
   if (o.json) {

@@ -168,7 +168,12 @@ def threads_override(entry):
 
 
 def per_step(entry):
-    return entry["seconds_stepping"] / entry["steps"]
+    """Stepping wall time a step, without the integrator's start (the one initial acceleration)."""
+    return (entry["seconds_stepping"] - entry.get("seconds_start", 0.0)) / entry["steps"]
+
+
+def cpu_note(entry):
+    return f" (CPU: {fmt(entry['cpu_ns_per_dof_iteration'])})" if "cpu_ns_per_dof_iteration" in entry else ""
 
 
 class Report:
@@ -233,17 +238,17 @@ class Report:
                 return [f"ns per DOF and Newton iteration at N = {power_of_ten(n)}", f"≤ {fmt(GOAL_NS_PER_DOF_ITERATION)}",
                         "not measured", f"— (largest N run: {power_of_ten(largest) if largest else 'none'})"]
             x = e["ns_per_dof_iteration"]
-            return [f"ns per DOF and Newton iteration at N = {power_of_ten(n)}", f"≤ {fmt(GOAL_NS_PER_DOF_ITERATION)}",
-                    fmt(x), met(x <= GOAL_NS_PER_DOF_ITERATION)]
+            return [f"ns per DOF and Newton iteration at N = {power_of_ten(n)} (stepping wall time)",
+                    f"≤ {fmt(GOAL_NS_PER_DOF_ITERATION)}", fmt(x) + cpu_note(e), met(x <= GOAL_NS_PER_DOF_ITERATION)]
         rows.append(ns_goal(10 ** 5))
         rows.append(ns_goal(10 ** 6))
         a, b = self.default.get(10 ** 5), self.default.get(10 ** 6)
         if a and b:
             ratio = per_step(b) / per_step(a)
-            rows.append(["t(10^6) / t(10^5), stepping time per step", f"≤ {fmt(GOAL_SCALING_RATIO)}",
+            rows.append(["t(10^6) / t(10^5), stepping wall time a step (less the start)", f"≤ {fmt(GOAL_SCALING_RATIO)}",
                          f"{fmt(ratio)} ({fmt(per_step(b))} s / {fmt(per_step(a))} s)", met(ratio <= GOAL_SCALING_RATIO)])
         else:
-            rows.append(["t(10^6) / t(10^5), stepping time per step", f"≤ {fmt(GOAL_SCALING_RATIO)}", "not measured", "—"])
+            rows.append(["t(10^6) / t(10^5), stepping wall time a step (less the start)", f"≤ {fmt(GOAL_SCALING_RATIO)}", "not measured", "—"])
         if b:
             x = b["bytes_per_dof"]
             rows.append(["peak memory per DOF at N = 10^6 (peak RSS / DOFs)", f"≤ {fmt(GOAL_BYTES_PER_DOF)} B",
@@ -271,21 +276,38 @@ class Report:
         return [label, f"≥ {fmt(GOAL_THREAD_SPEEDUP)}×", "not measured" + (f": {why}" if why else ""), "—"]
 
     def newton_table(self):
-        lines = ["| N | DOFs | solver | threads | steps | Newton it. | stepping s | s per step | ns / (DOF·it.) "
-                 "| setup s | peak RSS MiB | B / DOF |",
-                 "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+        lines = ["| N | DOFs | solver | threads | steps | Newton it. | stepping s | start s | s a step | ns / (DOF·it.) "
+                 "| CPU ns / (DOF·it.) | setup s | peak RSS MiB | B / DOF |",
+                 "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for e in self.newton:
             n = power_of_ten(e["elements"])
             if "skipped" in e:
                 t = e.get("threads_requested") or ""
-                lines.append(f"| {n} | — | {e['solver']} | {t or '—'} | — | — | {e['skipped']} | | | | | |")
+                lines.append(f"| {n} | — | {e['solver']} | {t or '—'} | — | — | {e['skipped']} | | | | | | | |")
                 continue
             solver = e["solver"] if e["solver"] == e["solver_used"] else f"{e['solver']} → {e['solver_used']}"
             status = "" if e.get("completed") else f" (stopped: {e.get('message', '')})"
             lines.append(f"| {n} | {e['dofs']} | {solver} | {e['threads']} | {e['steps']}{status} | {e['newton_iterations']} "
-                         f"| {fmt(e['seconds_stepping'])} | {fmt(per_step(e))} | {fmt(e['ns_per_dof_iteration'])} "
+                         f"| {fmt(e['seconds_stepping'])} | {fmt(e.get('seconds_start'))} | {fmt(per_step(e))} "
+                         f"| {fmt(e['ns_per_dof_iteration'])} | {fmt(e.get('cpu_ns_per_dof_iteration'))} "
                          f"| {fmt(e['seconds_setup'])} | {fmt(e['peak_rss_bytes'] / 2 ** 20)} | {fmt(e['bytes_per_dof'])} |")
         return lines
+
+    def memory(self):
+        """Where the memory goes at the largest N of the default runs (when the JSON says)."""
+        if not self.default:
+            return []
+        e = self.default[max(self.default)]
+        if "rss_after_system_bytes" not in e:
+            return []
+        mib = lambda key: fmt(e[key] / 2 ** 20)
+        per = lambda key: fmt(e[key] / e["dofs"])
+        return ["", f"Resident memory of the default run at N = {power_of_ten(e['elements'])} ({e['dofs']} DOFs): "
+                f"{mib('baseline_rss_bytes')} MiB at the start, {mib('rss_after_scenario_bytes')} MiB "
+                f"({per('rss_after_scenario_bytes')} B/DOF) once the scenario (model, elements) is built, "
+                f"{mib('rss_after_system_bytes')} MiB ({per('rss_after_system_bytes')} B/DOF) once the System "
+                f"(pattern, matrices) is, {mib('peak_rss_bytes')} MiB ({per('peak_rss_bytes')} B/DOF) at the peak "
+                "(factorizations, transients)."]
 
     def solver_table(self, kind, title):
         solvers = self.solvers()
@@ -357,8 +379,11 @@ class Report:
         out += ["", "### Against the goals of issue #10", ""] + self.goals()
         out += ["", "### `strand bench newton` over N", "",
                 "The default solver (`auto`) and every other one; `solver → used` is what `auto` chose. "
-                "Times are wall times of the one process; \"setup\" is building the scenario and the System.", ""]
+                "Times are wall times of the one process but for the CPU column; \"setup\" is building the scenario "
+                "and the System, \"start\" the initial acceleration (a factorization of the mass matrix), inside "
+                "\"stepping\"; \"s a step\" is (stepping − start) / steps.", ""]
         out += self.newton_table()
+        out += self.memory()
         out += ["", f"`auto` picked: {self.auto_picks()}.", "", "### Linear solvers on the beam's Newton matrix", ""]
         out += self.solver_table("Factorize", "Numeric factorization after the first") + [""]
         out += self.solver_table("Solve", "Solve with the factors") + [""]

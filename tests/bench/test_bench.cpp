@@ -112,10 +112,18 @@ TEST(BenchNewton, ReportsTheWorkTimesAndMemoryOfTheRun) {
   EXPECT_LE(stepping + setup, total);
   EXPECT_DOUBLE_EQ(j["ns_per_dof_iteration"].get<double>(),
                    1e9 * stepping / (30.0 * j["newton_iterations"].get<double>()));
+  const double cpu = j["cpu_seconds_stepping"];
+  EXPECT_TRUE(std::isfinite(cpu) && cpu >= 0.0);
+  EXPECT_LE(cpu, j["cpu_seconds_total"].get<double>());
+  EXPECT_DOUBLE_EQ(j["cpu_ns_per_dof_iteration"].get<double>(), 1e9 * cpu / (30.0 * j["newton_iterations"].get<double>()));
   const double peak = j["peak_rss_bytes"], baseline = j["baseline_rss_bytes"];
   EXPECT_GT(baseline, 0.0);
   EXPECT_GE(peak, baseline);
   EXPECT_DOUBLE_EQ(j["bytes_per_dof"].get<double>(), peak / 30.0);
+  const double after_scenario = j["rss_after_scenario_bytes"], after_system = j["rss_after_system_bytes"];
+  EXPECT_GT(after_scenario, 0.0);
+  EXPECT_LE(after_scenario, peak);
+  EXPECT_LE(after_system, peak);
 }
 
 TEST(BenchNewton, HingedRootKeepsItsRotation) {
