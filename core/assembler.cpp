@@ -3,45 +3,56 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <limits>
+
+#include "core/error.hpp"
 
 namespace strand {
 
 namespace {
 
-// Rows of each column, gathered from every coupled pair of free equations.
-class ColumnRows {
- public:
-  explicit ColumnRows(int n) : rows_(n) {}
-  void couple(std::span<const int> row_eqs, std::span<const int> col_eqs) {
-    for (int c : col_eqs) {
-      if (c < 0) continue;
-      for (int r : row_eqs)
-        if (r >= 0) rows_[c].push_back(r);
-    }
+// The pattern from every coupled pair of free equations, in two passes over the couplings
+// (count, then fill one flat array) so that building it allocates a few large arrays rather
+// than a vector per column, which would stay in the process's heap after they are freed.
+// for_each_coupling(visit) calls visit(row_equations, column_equations) for each coupling.
+template <class ForEachCoupling>
+SparseMatrix build_pattern(int n, ForEachCoupling&& for_each_coupling) {
+  std::vector<long long> begin(static_cast<std::size_t>(n) + 1, 0);
+  for (int c = 0; c < n; ++c) begin[static_cast<std::size_t>(c) + 1] = 1;  // the diagonal: every pivot has a slot
+  for_each_coupling([&](std::span<const int> rows, std::span<const int> cols) {
+    const long long free_rows = std::count_if(rows.begin(), rows.end(), [](int r) { return r >= 0; });
+    for (int c : cols)
+      if (c >= 0) begin[static_cast<std::size_t>(c) + 1] += free_rows;
+  });
+  for (int c = 0; c < n; ++c) begin[static_cast<std::size_t>(c) + 1] += begin[static_cast<std::size_t>(c)];
+  std::vector<int> candidates(static_cast<std::size_t>(begin.back()));
+  std::vector<long long> next(begin.begin(), begin.end() - 1);
+  for (int c = 0; c < n; ++c) candidates[static_cast<std::size_t>(next[static_cast<std::size_t>(c)]++)] = c;
+  for_each_coupling([&](std::span<const int> rows, std::span<const int> cols) {
+    for (int c : cols)
+      if (c >= 0)
+        for (int r : rows)
+          if (r >= 0) candidates[static_cast<std::size_t>(next[static_cast<std::size_t>(c)]++)] = r;
+  });
+  // Sort and deduplicate each column in place, compacting the columns to the front.
+  long long kept = 0;
+  std::vector<int> outer(static_cast<std::size_t>(n) + 1, 0);
+  for (int c = 0; c < n; ++c) {
+    const auto first = candidates.begin() + begin[static_cast<std::size_t>(c)];
+    const auto last = candidates.begin() + begin[static_cast<std::size_t>(c) + 1];
+    std::sort(first, last);
+    const auto unique_end = std::unique(first, last);
+    kept = std::copy(first, unique_end, candidates.begin() + kept) - candidates.begin();
+    if (kept > std::numeric_limits<int>::max()) throw Error("the Newton matrix has more than 2^31 nonzeros");
+    outer[static_cast<std::size_t>(c) + 1] = static_cast<int>(kept);
   }
-  SparseMatrix compress() {
-    const int n = static_cast<int>(rows_.size());
-    SparseMatrix m(n, n);
-    std::vector<int> counts(n);
-    for (int c = 0; c < n; ++c) {
-      auto& r = rows_[c];
-      r.push_back(c);  // keep the diagonal so every pivot has a slot
-      std::sort(r.begin(), r.end());
-      r.erase(std::unique(r.begin(), r.end()), r.end());
-      counts[c] = static_cast<int>(r.size());
-    }
-    m.reserve(counts);
-    for (int c = 0; c < n; ++c) {
-      for (int r : rows_[c]) m.insert(r, c) = 0.0;
-      std::vector<int>().swap(rows_[c]);
-    }
-    m.makeCompressed();
-    return m;
-  }
-
- private:
-  std::vector<std::vector<int>> rows_;
-};
+  SparseMatrix m(n, n);
+  m.resizeNonZeros(static_cast<Eigen::Index>(kept));
+  std::copy(outer.begin(), outer.end(), m.outerIndexPtr());
+  std::copy(candidates.begin(), candidates.begin() + kept, m.innerIndexPtr());
+  std::fill(m.valuePtr(), m.valuePtr() + kept, 0.0);
+  return m;
+}
 
 int slot_of(const SparseMatrix& m, int row, int col) {
   if (row < 0 || col < 0) return -1;
@@ -87,17 +98,20 @@ void color_elements(const ElementSet& set, const DofMap& dofs, std::vector<int>&
 }  // namespace
 
 Assembler::Assembler(const Model& model, const DofMap& dofs) {
-  ColumnRows columns(dofs.equation_count());
-  for (const auto& set : model.element_sets)
-    for (std::size_t e = 0; e < set.elements.size(); ++e) {
-      const auto eqs = equations(dofs, set.element_dofs(e));
-      columns.couple(eqs, eqs);
+  pattern_ = build_pattern(dofs.equation_count(), [&](auto&& visit) {
+    std::vector<int> eqs;
+    for (const auto& set : model.element_sets)
+      for (std::size_t e = 0; e < set.elements.size(); ++e) {
+        eqs.clear();
+        for (DofId d : set.element_dofs(e)) eqs.push_back(dofs.equation(d));
+        visit(std::span<const int>(eqs), std::span<const int>(eqs));
+      }
+    for (const auto& f : model.forces) {
+      const Coupling& c = f.controller->coupling();
+      const auto rows = equations(dofs, c.acts_on), cols = equations(dofs, c.senses);
+      visit(std::span<const int>(rows), std::span<const int>(cols));
     }
-  for (const auto& f : model.forces) {
-    const Coupling& c = f.controller->coupling();
-    columns.couple(equations(dofs, c.acts_on), equations(dofs, c.senses));
-  }
-  pattern_ = columns.compress();
+  });
 
   for (const auto& set : model.element_sets) {
     const std::size_t n = set.dofs_per_element;

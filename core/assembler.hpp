@@ -15,6 +15,12 @@ class Assembler {
 
   /// A compressed matrix with the full pattern and zero values.
   const SparseMatrix& pattern() const { return pattern_; }
+  /// Hands the pattern over into `into` (pattern() is empty afterwards): a large model keeps
+  /// one copy less. (Eigen 3.4's SparseMatrix has no move assignment: swap, not move.)
+  void take_pattern(SparseMatrix& into) {
+    into.swap(pattern_);
+    SparseMatrix().swap(pattern_);
+  }
   /// Value slots of element e of set s: column-major n×n, -1 where a row or column is fixed.
   std::span<const int> element_slots(std::size_t set, std::size_t e) const {
     const std::size_t n2 = element_block_[set];

@@ -1,5 +1,7 @@
 #include "core/model.hpp"
 
+#include <algorithm>
+
 #include "core/error.hpp"
 
 namespace strand {
@@ -8,6 +10,7 @@ int Model::add_node(const std::string& name, const Eigen::Vector2d& position) {
   if (node_index_.count(name)) throw Error("duplicate node name '" + name + "'");
   const int index = static_cast<int>(nodes.size());
   nodes.push_back({name, position, {}});
+  nodes.back().dofs.reserve(3);  // (ux, uy, rz) for the beams: no growth to 4
   node_index_[name] = index;
   return index;
 }
@@ -34,7 +37,12 @@ DofId Model::dof(int node, const std::string& dof_name) {
   const DofId id = dof_count();
   nodes[node].dofs.emplace_back(dof_name, id);
   dof_node_.push_back(node);
-  dof_names_.push_back(dof_name);
+  auto known = std::find(distinct_dof_names_.begin(), distinct_dof_names_.end(), dof_name);
+  if (known == distinct_dof_names_.end()) {
+    if (distinct_dof_names_.size() == 65535) throw Error("model: more than 65535 distinct DOF names");
+    known = distinct_dof_names_.insert(known, dof_name);
+  }
+  dof_name_index_.push_back(static_cast<std::uint16_t>(known - distinct_dof_names_.begin()));
   fixed.push_back(false);
   initial_d.push_back(0.0);
   initial_v.push_back(0.0);
@@ -42,7 +50,7 @@ DofId Model::dof(int node, const std::string& dof_name) {
 }
 
 std::string Model::describe_dof(DofId d) const {
-  return nodes[dof_node_[d]].name + "." + dof_names_[d];
+  return nodes[dof_node_[d]].name + "." + dof_name(d);
 }
 
 std::vector<std::string> Model::node_names() const {

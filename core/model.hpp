@@ -2,6 +2,7 @@
 // The model: nodes with named DOFs, element sets, controllers and loads, fixed DOFs and
 // initial conditions. It is plain data built once by the scenario loader.
 #include <Eigen/Core>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -65,7 +66,7 @@ class Model {
 
   int dof_count() const { return static_cast<int>(dof_node_.size()); }
   int dof_node(DofId d) const { return dof_node_[d]; }
-  const std::string& dof_name(DofId d) const { return dof_names_[d]; }
+  const std::string& dof_name(DofId d) const { return distinct_dof_names_[dof_name_index_[d]]; }
   /// "beam.3.uy"
   std::string describe_dof(DofId d) const;
   /// Node names (aliases included), sorted, for messages.
@@ -82,7 +83,10 @@ class Model {
  private:
   std::map<std::string, int> node_index_;
   std::vector<int> dof_node_;
-  std::vector<std::string> dof_names_;
+  // A DOF's name as an index into the few distinct names ("ux", "uy", "rz", ...): 2 bytes
+  // per DOF instead of a string's 32.
+  std::vector<std::uint16_t> dof_name_index_;
+  std::vector<std::string> distinct_dof_names_;
 };
 
 /// Numbers the free DOFs as equations; fixed DOFs get -1 and are eliminated.

@@ -29,8 +29,8 @@ System::System(Model& model, const std::string& solver, int threads)
 #else
   threads_ = 1;  // built without OpenMP: the colored order is kept, on one thread
 #endif
-  jacobian_ = assembler_.pattern();
   mass_ = assembler_.pattern();
+  assembler_.take_pattern(jacobian_);
   for (const auto& set : model_.element_sets) {
     const std::size_t n = set.dofs_per_element;
     ElementScratch s;
@@ -67,14 +67,11 @@ System::System(Model& model, const std::string& solver, int threads)
   prescribed_accel_ = Vector::Zero(static_cast<Eigen::Index>(model_.prescribed.size()));
   eliminated_d0_.assign(model_.dof_count(), 0.0);
   eliminated_d1_.assign(model_.dof_count(), 0.0);
-  d_mid_ = Vector::Zero(size());
-  v_mid_ = Vector::Zero(size());
   dof_axis_.resize(model_.dof_count());
   for (DofId d = 0; d < model_.dof_count(); ++d) {
     const std::string& name = model_.dof_name(d);
     dof_axis_[d] = name == "ux" ? 0 : name == "uy" ? 1 : name == "rz" ? 2 : -1;
   }
-  for (Vector* w : {&all_d_, &all_v_, &all_momentum_}) w->setZero(model_.dof_count());
   rotation_equation_.resize(size());
   for (int e = 0; e < size(); ++e) rotation_equation_[e] = dof_axis_[dofs_.dof(e)] == 2;
   solver_ = make_linear_solver(solver, jacobian_, false);
@@ -163,6 +160,7 @@ void System::build_full_mass() {
   }
   full_mass_.resize(model_.dof_count(), model_.dof_count());
   full_mass_.setFromTriplets(full.begin(), full.end());
+  for (Vector* w : {&all_d_, &all_v_, &all_momentum_}) w->setZero(model_.dof_count());
   full_mass_built_ = true;
 }
 
@@ -330,15 +328,12 @@ bool System::factorize() {
 }
 
 bool System::solve_mass(const Vector& b, Vector& x) {
-  if (!mass_solver_) {
-    mass_solver_ = make_linear_solver("auto", size(), true);
-    mass_solver_->analyze(mass_);
-    if (!mass_solver_->factorize(mass_)) {
-      mass_solver_.reset();
-      return false;
-    }
-  }
-  mass_solver_->solve(b, x);
+  // Needed once per start (the initial accelerations): factored here and released, so that
+  // its factors do not add to the memory of the Newton matrix's for the whole run.
+  auto solver = make_linear_solver("auto", mass_, true);
+  solver->analyze(mass_);
+  if (!solver->factorize(mass_)) return false;
+  solver->solve(b, x);
   return true;
 }
 
@@ -480,8 +475,8 @@ void System::all_dof_values(const Vector& eq_values, int derivative, Vector& out
 
 double System::kinetic_energy(double t, const Vector& v) {
   set_time(t);
-  all_dof_values(v, 1, all_v_);
   build_full_mass();
+  all_dof_values(v, 1, all_v_);
   all_momentum_.noalias() = full_mass_ * all_v_;
   return 0.5 * all_v_.dot(all_momentum_);
 }
@@ -504,9 +499,9 @@ double System::strain_energy(double t, const Vector& d) {
 
 System::Momenta System::momenta(double t, const Vector& d, const Vector& v) {
   set_time(t);
+  build_full_mass();
   all_dof_values(d, 0, all_d_);
   all_dof_values(v, 1, all_v_);
-  build_full_mass();
   all_momentum_.noalias() = full_mass_ * all_v_;  // (M v) per DOF
   Momenta out;
   for (std::size_t i = 0; i < model_.nodes.size(); ++i) {

@@ -154,7 +154,7 @@ class System {
   double force_magnitude_norm_ = 0.0;
   std::unique_ptr<LinearSolver> solver_;
   bool analyzed_ = false;
-  std::unique_ptr<LinearSolver> mass_solver_;
+  std::unique_ptr<LinearSolver> mass_solver_;  // unused (kept for the layout plugins see)
   // Added after the members above so that their offsets (read by inline accessors compiled
   // into plugins) stay as they were.
   // Energy–momentum steps: eliminated DOFs at the step's start and end, the conserving

@@ -6,6 +6,7 @@
 #include <time.h>
 
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -130,7 +131,7 @@ int bench_newton_command(const BenchNewtonOptions& o) {
   Scenario scenario = build_scenario(std::move(doc), registry);
   const long long scenario_rss = current_rss_bytes();
   const int dofs = free_dofs(scenario.model);
-  const std::string solver_used = make_linear_solver(scenario.run.solver, dofs, false)->name();
+  std::string solver_used;
 
   RunReport report;
   double setup_seconds = 0.0, start_seconds = 0.0;
@@ -138,7 +139,8 @@ int bench_newton_command(const BenchNewtonOptions& o) {
   long long system_rss = -1;
   double cpu_before_stepping = 0.0;
   if (o.out_dir.empty()) {
-    System system(scenario.model, scenario.run.solver);
+    System system(scenario.model, scenario.run.solver, threads_of(scenario.run));
+    solver_used = system.solver().name();
     system_rss = current_rss_bytes();
     setup_seconds = seconds_since(started);
     cpu_before_stepping = process_cpu_seconds();
@@ -154,6 +156,8 @@ int bench_newton_command(const BenchNewtonOptions& o) {
     setup_seconds = seconds_since(started);
     cpu_before_stepping = process_cpu_seconds();
     report = run_job(scenario, o.out_dir, job);  // its time includes building the System and writing
+    std::ifstream run_json(std::filesystem::path(o.out_dir) / "run.json");
+    solver_used = nlohmann::json::parse(run_json, nullptr, false).value("linear_solver", std::string("?"));
   }
   const double cpu_stepping = process_cpu_seconds() - cpu_before_stepping;
   const double total_seconds = seconds_since(started);

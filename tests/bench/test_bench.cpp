@@ -105,7 +105,7 @@ TEST(BenchNewton, ReportsTheWorkTimesAndMemoryOfTheRun) {
   EXPECT_GE(j["newton_iterations"].get<int>(), 3);  // at least one a step
   EXPECT_GE(j["max_newton_iterations_in_a_step"].get<int>(), 1);
   EXPECT_EQ(j["solver"], "auto");
-  EXPECT_EQ(j["solver_used"], "klu");
+  EXPECT_EQ(j["solver_used"], "banded");  // auto: a chain of elements numbered along it is banded
   EXPECT_GE(j["threads"].get<int>(), 1);
   const double total = j["seconds_total"], stepping = j["seconds_stepping"], setup = j["seconds_setup"];
   for (double s : {total, stepping, setup}) EXPECT_TRUE(std::isfinite(s) && s >= 0.0);
