@@ -13,6 +13,7 @@ add_library(strand_core SHARED
   output.cpp
   run_job.cpp
   checks.cpp
+  checkpoint.cpp
   interrupt.cpp
   modal_analysis.cpp
   stability.cpp

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/error.hpp"
+
 namespace strand {
 
 CheckTracker::CheckTracker(const std::vector<CheckSpec>& specs) : specs_(specs), running_(specs.size()) {}
@@ -44,6 +46,23 @@ std::vector<CheckResult> CheckTracker::results() const {
     out.push_back(c);
   }
   return out;
+}
+
+std::vector<double> CheckTracker::save_state() const {
+  std::vector<double> out;
+  for (const Running& r : running_)
+    out.insert(out.end(), {r.last, r.max, r.min, r.max_abs, r.at_time, r.time_distance, r.seen ? 1.0 : 0.0});
+  return out;
+}
+
+void CheckTracker::restore_state(const std::vector<double>& state) {
+  if (state.size() != kValuesPerCheck * running_.size())
+    throw Error("the saved check state holds " + std::to_string(state.size()) + " values, expected " +
+                std::to_string(kValuesPerCheck * running_.size()));
+  for (std::size_t i = 0; i < running_.size(); ++i) {
+    const double* x = state.data() + kValuesPerCheck * i;
+    running_[i] = {x[0], x[1], x[2], x[3], x[4], x[5], x[6] != 0.0};
+  }
 }
 
 std::string format_check(const CheckResult& r) {

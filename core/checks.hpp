@@ -2,6 +2,7 @@
 // Checks a scenario carries against independent values (an exact solution, a published
 // number): `strand run` evaluates them on the recorded probes, prints the comparison and
 // stores it in run.json.
+#include <cstddef>
 #include <limits>
 #include <string>
 #include <vector>
@@ -35,6 +36,11 @@ class CheckTracker {
   explicit CheckTracker(const std::vector<CheckSpec>& specs);
   void observe(const std::vector<double>& row);
   std::vector<CheckResult> results() const;
+  /// The running reductions, for checkpoints (kValuesPerCheck per check), and back.
+  std::vector<double> save_state() const;
+  /// Throws strand::Error when the state does not fit these checks.
+  void restore_state(const std::vector<double>& state);
+  static constexpr std::size_t kValuesPerCheck = 7;
 
  private:
   struct Running {

@@ -73,6 +73,23 @@ bool FrameSchedule::due(int steps, double t) {
   return frame;
 }
 
+nlohmann::json FrameSchedule::save_state() const {
+  return {{"next_time", next_time_}, {"seen_any", seen_any_}, {"last_was_frame", last_was_frame_}};
+}
+
+void FrameSchedule::restore_state(const nlohmann::json& state) {
+  next_time_ = state.at("next_time").get<std::size_t>();
+  seen_any_ = state.at("seen_any").get<bool>();
+  last_was_frame_ = state.at("last_was_frame").get<bool>();
+}
+
+nlohmann::json FrameWriter::save_state() const { return {{"schedule", schedule_.save_state()}, {"frames", save_frames()}}; }
+
+void FrameWriter::restore_state(const nlohmann::json& state) {
+  schedule_.restore_state(state.at("schedule"));
+  restore_frames(state.at("frames"));
+}
+
 void FrameWriter::observe(System& system, const State& state, int steps) {
   if (schedule_.due(steps, state.t)) write_frame(system, state);
 }

@@ -3,6 +3,8 @@
 // write, and the writers, fed by the run's step observer (never from inside Newton).
 #include <filesystem>
 #include <memory>
+
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "core/params.hpp"
@@ -28,6 +30,9 @@ class FrameSchedule {
   bool due(int steps, double t);
   /// After the run: true when the last state seen was not a frame but should be.
   bool last_missing() const { return seen_any_ && selection_.times.empty() && !last_was_frame_; }
+  /// Where the schedule stands, for checkpoints, and back.
+  nlohmann::json save_state() const;
+  void restore_state(const nlohmann::json& state);
 
  private:
   FrameSelection selection_;
@@ -45,10 +50,17 @@ class FrameWriter {
   void observe(System& system, const State& state, int steps);
   /// After the run, with the last state: writes it when the schedule asks, then closes.
   void finish(System& system, const State& last);
+  /// For checkpoints: the schedule and the frames written so far. restore_state, on a writer
+  /// just made for the same output folder, rewrites its index files (run.pvd, frames.csv) as
+  /// they were at the checkpoint; the frames' own files are those already in the folder.
+  nlohmann::json save_state() const;
+  void restore_state(const nlohmann::json& state);
 
  protected:
   virtual void write_frame(System& system, const State& state) = 0;
   virtual void close() {}
+  virtual nlohmann::json save_frames() const = 0;
+  virtual void restore_frames(const nlohmann::json& frames) = 0;
 
  private:
   FrameSchedule schedule_;

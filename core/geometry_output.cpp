@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "core/checkpoint.hpp"
 #include "core/error.hpp"
 
 namespace strand {
@@ -52,31 +53,71 @@ void GeometryWriter::write_frame(System& system, const State& state) {
     const std::optional<DofId> d = model_.find_dof(node, dof);
     return d ? system.dof_value(state.d, *d, 0) : 0.0;
   };
-  geometry::MeshFrame frame;
-  frame.name = "t=" + shortest(state.t);
-  frame.time = state.t;
-  std::vector<Eigen::Vector2d> centerline;
-  for (const Chain& chain : chains_) {
-    centerline.clear();
+  std::vector<Eigen::Vector2d> points;
+  for (const Chain& chain : chains_)
     for (int node : chain.nodes)
-      centerline.push_back(model_.nodes[node].position + Eigen::Vector2d(value(node, "ux"), value(node, "uy")));
-    frame.meshes.push_back({chain.name, geometry::tube_around(centerline, settings_.radius, settings_.segments)});
-  }
-  char number[16];
-  std::snprintf(number, sizeof number, "%06d", frame_);
-  const std::string ext = geometry::export_extension(settings_.format);
-  const std::string file = one_file() ? "deformed" + ext : "frame_" + std::string(number) + ext;
-  index_ << frame_ << ',' << shortest(state.t) << ',' << file << '\n';
-  index_.flush();
-  ++frame_;
+      points.push_back(model_.nodes[node].position + Eigen::Vector2d(value(node, "ux"), value(node, "uy")));
+  geometry::MeshFrame frame = mesh_frame(state.t, points);
+  const std::string file = index_frame(state.t);
   if (one_file()) {
-    frames_.push_back(std::move(frame));
+    keep_frame(std::move(frame), points);
     return;
   }
   try {
     geometry::export_frames(dir_ / file, settings_.format, {frame});
   } catch (const std::exception& e) {
     throw Error(e.what());
+  }
+}
+
+std::string GeometryWriter::index_frame(double t) {
+  char number[16];
+  std::snprintf(number, sizeof number, "%06d", frame_);
+  const std::string ext = geometry::export_extension(settings_.format);
+  const std::string file = one_file() ? "deformed" + ext : "frame_" + std::string(number) + ext;
+  index_ << frame_ << ',' << shortest(t) << ',' << file << '\n';
+  index_.flush();
+  ++frame_;
+  frame_times_.push_back(t);
+  return file;
+}
+
+geometry::MeshFrame GeometryWriter::mesh_frame(double t, const std::vector<Eigen::Vector2d>& points) const {
+  geometry::MeshFrame frame;
+  frame.name = "t=" + shortest(t);
+  frame.time = t;
+  std::size_t next = 0;
+  for (const Chain& chain : chains_) {
+    const std::span<const Eigen::Vector2d> centerline(points.data() + next, chain.nodes.size());
+    next += chain.nodes.size();
+    frame.meshes.push_back({chain.name, geometry::tube_around(centerline, settings_.radius, settings_.segments)});
+  }
+  return frame;
+}
+
+void GeometryWriter::keep_frame(geometry::MeshFrame frame, const std::vector<Eigen::Vector2d>& points) {
+  for (const Eigen::Vector2d& p : points) centerlines_.insert(centerlines_.end(), {p.x(), p.y()});
+  frames_.push_back(std::move(frame));
+}
+
+nlohmann::json GeometryWriter::save_frames() const {
+  return {{"times", double_bits(frame_times_)}, {"centerlines", double_bits(centerlines_)}};
+}
+
+void GeometryWriter::restore_frames(const nlohmann::json& saved) {
+  const std::vector<double> times = doubles_from_bits(saved.at("times"));
+  const std::vector<double> centerlines = doubles_from_bits(saved.at("centerlines"));
+  std::size_t points_per_frame = 0;
+  for (const Chain& chain : chains_) points_per_frame += chain.nodes.size();
+  if (centerlines.size() != (one_file() ? 2 * points_per_frame * times.size() : 0))
+    throw Error("output.geometry: the checkpoint's frames do not fit this model's centerlines");
+  std::vector<Eigen::Vector2d> points(points_per_frame);
+  for (std::size_t f = 0; f < times.size(); ++f) {  // frames.csv was just started: list them again
+    index_frame(times[f]);
+    if (!one_file()) continue;  // their files are in the folder already
+    for (std::size_t i = 0; i < points_per_frame; ++i)
+      points[i] = {centerlines[2 * (f * points_per_frame + i)], centerlines[2 * (f * points_per_frame + i) + 1]};
+    keep_frame(mesh_frame(times[f], points), points);
   }
 }
 

@@ -31,7 +31,15 @@ class GeometryWriter final : public FrameWriter {
   };
   void write_frame(System& system, const State& state) override;
   void close() override;
+  nlohmann::json save_frames() const override;
+  void restore_frames(const nlohmann::json& frames) override;
   bool one_file() const;
+  /// Lists the next frame in frames.csv; returns its file name.
+  std::string index_frame(double t);
+  /// The tubes around every chain's deformed centerline (points: the chains one after the other).
+  geometry::MeshFrame mesh_frame(double t, const std::vector<Eigen::Vector2d>& points) const;
+  /// One-file formats: keeps the frame until close() (and its points for checkpoints).
+  void keep_frame(geometry::MeshFrame frame, const std::vector<Eigen::Vector2d>& points);
 
   const Model& model_;
   std::filesystem::path dir_;
@@ -40,6 +48,8 @@ class GeometryWriter final : public FrameWriter {
   std::vector<geometry::MeshFrame> frames_;  // gltf2 / glb2: kept until close()
   std::ofstream index_;
   int frame_ = 0;
+  std::vector<double> frame_times_;
+  std::vector<double> centerlines_;  // one-file formats: each frame's points (x, y), for checkpoints
 };
 
 }  // namespace strand

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/error.hpp"
 #include "core/interrupt.hpp"
 
 namespace strand {
@@ -58,8 +59,30 @@ bool RunReport::checks_passed() const {
   return true;
 }
 
-RunReport run_time_loop(Scenario& scenario, System& system, const ProbeSink& sink,
-                        const StepObserver& observer) {
+namespace {
+
+// Puts a saved loop state back into the model (after Integrator::start has sized its work
+// vectors): integrator, controllers, linear solver. The driver's own variables are the caller's.
+void restore_model(Scenario& scenario, System& system, const LoopState& saved) {
+  const auto n = static_cast<Eigen::Index>(system.size());
+  if (saved.state.d.size() != n || saved.state.v.size() != n || saved.state.a.size() != n)
+    throw Error("the saved state has " + std::to_string(saved.state.d.size()) + " equations, the model " +
+                std::to_string(n));
+  scenario.integrator->restore_state(saved.integrator);
+  system.restore_controller_states(saved.controllers);
+  system.restore_solver_state(saved.solver);
+}
+
+}  // namespace
+
+RunReport run_time_loop(Scenario& scenario, System& system, const ProbeSink& sink, const StepObserver& observer) {
+  LoopOptions options;
+  options.sink = sink;
+  options.observer = observer;
+  return run_time_loop(scenario, system, options);
+}
+
+RunReport run_time_loop(Scenario& scenario, System& system, const LoopOptions& options) {
   using clock = std::chrono::steady_clock;
   const auto started = clock::now();
   const RunSettings& run = scenario.run;
@@ -67,16 +90,16 @@ RunReport run_time_loop(Scenario& scenario, System& system, const ProbeSink& sin
   CheckTracker checks(scenario.checks);
   const ProbeSink record = [&](const std::vector<double>& row) {
     checks.observe(row);
-    sink(row);
+    options.sink(row);
   };
   State state = system.initial_state();
+  // On a restart too: start() sizes the integrator's work vectors (and factors the mass
+  // matrix) as in the run that wrote the checkpoint; the saved state then replaces its result.
   StepReport first = scenario.integrator->start(system, state);
   if (!first.converged) {
     report.message = "at t = 0: " + first.message;
     return report;
   }
-  record(sample_probes(scenario, system, state));
-  if (observer) observer(report, state);  // the initial state (steps = 0)
 
   // Times are n·dt from the last grid point, so that uniform steps do not drift.
   const double end = run.t_end;
@@ -84,8 +107,31 @@ RunReport run_time_loop(Scenario& scenario, System& system, const ProbeSink& sin
   int good_since_cut = 0;
   int since_record = 0;
   bool recorded_last = true;
+  if (const LoopState* saved = options.resume) {
+    try {
+      restore_model(scenario, system, *saved);
+      checks.restore_state(saved->checks);
+    } catch (const std::exception& e) {
+      throw Error(options.resume_name + ": the checkpoint does not fit the model: " + e.what());
+    }
+    state = saved->state;
+    dt = saved->dt;
+    good_since_cut = saved->good_since_cut;
+    since_record = saved->since_record;
+    recorded_last = saved->recorded_last;
+    report = saved->report;
+  } else {
+    record(sample_probes(scenario, system, state));
+    if (options.observer) options.observer(report, state);  // the initial state (steps = 0)
+  }
+  const auto checkpoint = [&] {
+    LoopState s{state, dt, good_since_cut, since_record, recorded_last, report, checks.save_state(),
+                scenario.integrator->save_state(), system.save_controller_states(), system.save_solver_state()};
+    options.checkpoint(s);
+  };
   while (end - state.t > 1e-12 * end) {
     if (interrupt_requested()) {
+      if (options.checkpoint) checkpoint();
       report.interrupted = true;
       report.message = "interrupted at t = " + std::to_string(state.t) + " after " + std::to_string(report.steps) + " steps";
       break;
@@ -128,7 +174,8 @@ RunReport run_time_loop(Scenario& scenario, System& system, const ProbeSink& sin
       since_record = 0;
       recorded_last = true;
     }
-    if (observer) observer(report, state);
+    if (options.observer) options.observer(report, state);
+    if (options.checkpoint && options.checkpoint_every > 0 && report.steps % options.checkpoint_every == 0) checkpoint();
   }
   if (!recorded_last) record(sample_probes(scenario, system, state));
   report.checks = checks.results();

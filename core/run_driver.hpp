@@ -44,7 +44,37 @@ using StepObserver = std::function<void(const RunReport& so_far, const State& st
 /// Values of every probe at a state (signals evaluated at that state).
 std::vector<double> sample_probes(const Scenario& scenario, System& system, const State& state);
 
+/// The time loop between two accepted steps: with it a run continues exactly as it would
+/// have without stopping (core/checkpoint.hpp writes it to a file).
+struct LoopState {
+  State state;
+  double dt = 0.0;             ///< the step size to try next (less than run.dt after a cut)
+  int good_since_cut = 0;      ///< accepted steps since the last cut or growth
+  int since_record = 0;        ///< accepted steps since the last recorded row
+  bool recorded_last = true;   ///< whether the state is the last recorded row
+  RunReport report;            ///< steps, iterations, cuts, last residuals so far
+  std::vector<double> checks;  ///< CheckTracker::save_state()
+  // What the model keeps between steps besides the State:
+  std::vector<double> integrator;                ///< Integrator::save_state()
+  std::vector<std::vector<double>> controllers;  ///< System::save_controller_states()
+  std::vector<double> solver;                    ///< System::save_solver_state()
+};
+
+/// Called with the loop's state after an accepted step (once the sink and observer have
+/// seen it), or when interrupted, before the last row.
+using CheckpointSink = std::function<void(const LoopState& state)>;
+
+struct LoopOptions {
+  ProbeSink sink;
+  StepObserver observer;              ///< may be empty
+  CheckpointSink checkpoint;          ///< may be empty
+  int checkpoint_every = 0;           ///< accepted steps between checkpoints (0: none)
+  const LoopState* resume = nullptr;  ///< continue from this state instead of t = 0
+  std::string resume_name;            ///< where it came from, for messages
+};
+
 /// Runs the scenario's time loop.
+RunReport run_time_loop(Scenario& scenario, System& system, const LoopOptions& options);
 RunReport run_time_loop(Scenario& scenario, System& system, const ProbeSink& sink,
                         const StepObserver& observer = {});
 

@@ -1,7 +1,12 @@
 #include "core/run_job.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <functional>
+#include <optional>
 
+#include "core/checkpoint.hpp"
 #include "core/frame_output.hpp"
 #include "core/output.hpp"
 
@@ -51,26 +56,91 @@ nlohmann::json describe_run(const Scenario& sc, const System& system, const RunR
 
 }  // namespace
 
-RunReport run_job(Scenario& scenario, const std::filesystem::path& out_dir, const RunJobOptions& options) {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The checkpoint to restart from, checked against this scenario.
+Checkpoint checkpoint_for(const Scenario& scenario, const fs::path& file) {
+  Checkpoint c = read_checkpoint(file);
+  if (c.fingerprint != scenario_fingerprint(scenario))
+    throw Error(file.string() + ": the checkpoint was written by a run of another scenario than " + scenario.doc.file() +
+                " (the document after --set overrides, or the plugin versions, differ)");
+  return c;
+}
+
+// Step number of a checkpoint file name step_NNNNNNNNN.ckpt (-1 for any other name).
+long checkpoint_step(const fs::path& file) {
+  const std::string name = file.filename().string();
+  if (name.size() != 19 || name.rfind("step_", 0) != 0 || file.extension() != ".ckpt") return -1;
+  try {
+    return std::stol(name.substr(5, 9));
+  } catch (const std::exception&) {
+    return -1;
+  }
+}
+
+// Removes checkpoints older than `step` beyond the newest keep - 1 of them; later ones (left
+// by the run a restart continues) are kept: this run writes them again when it gets there.
+void prune_checkpoints(const fs::path& dir, long step, int keep) {
+  if (keep <= 0) return;
+  std::vector<std::pair<long, fs::path>> older;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const long s = checkpoint_step(entry.path());
+    if (s >= 0 && s < step) older.emplace_back(s, entry.path());
+  }
+  std::sort(older.begin(), older.end(), std::greater<>());
+  for (std::size_t i = static_cast<std::size_t>(keep - 1); i < older.size(); ++i) {
+    std::error_code ec;
+    fs::remove(older[i].second, ec);
+  }
+}
+
+}  // namespace
+
+RunReport run_job(Scenario& scenario, const fs::path& out_dir, const RunJobOptions& options) {
   const auto started = std::chrono::steady_clock::now();
-  namespace fs = std::filesystem;
+  std::optional<Checkpoint> resume;
+  if (!options.restart.empty()) resume = checkpoint_for(scenario, options.restart);
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw Error(out_dir.string() + ": cannot create the output folder: " + ec.message());
-  for (const char* name : {"probes.csv", "run.json"})
-    if (fs::exists(out_dir / name) && !options.force)
-      throw Error(out_dir.string() + ": already holds results (" + name + "); use --force to overwrite");
+  if (!resume)
+    for (const char* name : {"probes.csv", "run.json"})
+      if (fs::exists(out_dir / name) && !options.force)
+        throw Error(out_dir.string() + ": already holds results (" + name + "); use --force to overwrite");
+  const fs::path checkpoint_dir = out_dir / "checkpoints";
+  if (options.checkpoint_every > 0) {
+    fs::create_directories(checkpoint_dir, ec);
+    if (ec) throw Error(checkpoint_dir.string() + ": cannot create the folder: " + ec.message());
+  }
 
   System system(scenario.model, scenario.run.solver);
   std::vector<std::string> names;
   for (const auto& p : scenario.output.probes) names.push_back(p.name);
-  ProbeCsvWriter csv(out_dir / "probes.csv", names, scenario.output.flush_every);
-  write_file_atomically(out_dir / "run.json", describe_run(scenario, system, RunReport{}, "running", 0.0).dump(2) + "\n");
+  // On a restart, probes.csv is checked and cut back before anything else is written.
+  ProbeCsvWriter csv = resume ? ProbeCsvWriter(out_dir / "probes.csv", {resume->output.probe_bytes, resume->output.probe_crc},
+                                               scenario.output.flush_every)
+                              : ProbeCsvWriter(out_dir / "probes.csv", names, scenario.output.flush_every);
 
   // Frames (output.vtk, output.geometry) from the observer; the last state is kept for the
   // frame an `every` schedule writes at the end.
   const auto frame_writers = make_frame_writers(scenario, out_dir);
   State last_state;
+  if (resume) {
+    const nlohmann::json& frames = resume->output.frames;
+    if (frames.size() != frame_writers.size())
+      throw Error(options.restart.string() + ": the checkpoint has " + std::to_string(frames.size()) +
+                  " frame outputs, the scenario " + std::to_string(frame_writers.size()));
+    try {
+      for (std::size_t i = 0; i < frame_writers.size(); ++i) frame_writers[i]->restore_state(frames[i]);
+    } catch (const std::exception& e) {
+      throw Error(options.restart.string() + ": the checkpoint's frame output does not fit: " + e.what());
+    }
+    last_state = resume->loop.state;
+  }
+  write_file_atomically(out_dir / "run.json", describe_run(scenario, system, RunReport{}, "running", 0.0).dump(2) + "\n");
+
   // run.json is refreshed as the run goes (at most about once a second), so that a killed run
   // still says how far it got.
   auto last_status = std::chrono::steady_clock::now();
@@ -88,7 +158,29 @@ RunReport run_job(Scenario& scenario, const std::filesystem::path& out_dir, cons
                           describe_run(scenario, system, partial, "running",
                                        std::chrono::duration<double>(now - started).count()).dump(2) + "\n");
   };
-  RunReport report = run_time_loop(scenario, system, [&](const std::vector<double>& row) { csv.write(row); }, observer);
+  const std::uint64_t fingerprint = scenario_fingerprint(scenario);
+  LoopOptions loop;
+  loop.sink = [&](const std::vector<double>& row) { csv.write(row); };
+  loop.observer = observer;
+  loop.checkpoint_every = options.checkpoint_every;
+  if (options.checkpoint_every > 0)
+    loop.checkpoint = [&](const LoopState& state) {
+      Checkpoint c{fingerprint, state, {}};
+      const ProbeCsvWriter::Position p = csv.position();
+      sync_path(out_dir / "probes.csv");  // the rows the checkpoint counts on are on disk before it
+      c.output.probe_bytes = p.bytes;
+      c.output.probe_crc = p.crc;
+      for (const auto& writer : frame_writers) c.output.frames.push_back(writer->save_state());
+      char name[32];
+      std::snprintf(name, sizeof name, "step_%09d.ckpt", state.report.steps);
+      write_checkpoint(checkpoint_dir / name, c);
+      prune_checkpoints(checkpoint_dir, state.report.steps, options.checkpoint_keep);
+    };
+  if (resume) {
+    loop.resume = &resume->loop;
+    loop.resume_name = options.restart.string();
+  }
+  const RunReport report = run_time_loop(scenario, system, loop);
   csv.flush();
   for (const auto& writer : frame_writers) writer->finish(system, last_state);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

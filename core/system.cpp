@@ -404,4 +404,26 @@ std::vector<std::vector<double>> System::save_controller_states() const {
   return states;
 }
 
+void System::restore_controller_states(const std::vector<std::vector<double>>& states) {
+  if (states.size() != model_.forces.size())
+    throw Error("the saved state has " + std::to_string(states.size()) + " controllers/loads, the model " +
+                std::to_string(model_.forces.size()));
+  for (std::size_t c = 0; c < states.size(); ++c) {
+    try {
+      model_.forces[c].controller->restore_state(states[c]);
+    } catch (const std::exception& e) {  // plugins may throw their own types
+      throw Error("controller " + std::to_string(c) + " (" + model_.forces[c].name + "): " + e.what());
+    }
+  }
+}
+
+void System::restore_solver_state(std::span<const double> state) {
+  if (state.empty() && !analyzed_) return;  // nothing was factored yet
+  if (!analyzed_) {
+    solver_->analyze(jacobian_);
+    analyzed_ = true;
+  }
+  solver_->restore_state(jacobian_, state);
+}
+
 }  // namespace strand

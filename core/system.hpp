@@ -100,6 +100,12 @@ class System {
   void accept_step(double t, const Vector& d, const Vector& v, double dt);
   /// Internal states of all controllers (for checkpoints), and their restoration.
   std::vector<std::vector<double>> save_controller_states() const;
+  /// Throws strand::Error (naming the controller) when a state does not fit it.
+  void restore_controller_states(const std::vector<std::vector<double>>& states);
+  /// The linear solver's state carried between factorizations (LinearSolver::save_state).
+  std::vector<double> save_solver_state() const { return solver_->save_state(); }
+  /// Analyses the Newton matrix's pattern when not done yet, then restores the solver's state.
+  void restore_solver_state(std::span<const double> state);
 
  private:
   struct ElementScratch {

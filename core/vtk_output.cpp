@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 
+#include "core/checkpoint.hpp"
 #include "core/error.hpp"
 #include "core/output.hpp"
 
@@ -124,12 +125,27 @@ VtkWriter::VtkWriter(const Model& model, const fs::path& dir, const VtkOutputSet
 
 void VtkWriter::write_frame(System& system, const State& state) {
   system.set_time(state.t);  // the values of prescribed DOFs
-  for (std::size_t part = 0; part < sets_.size(); ++part) {
-    const std::string name = sets_[part].file_stem + "_" + frame_number(frame_) + ".vtu";
-    write_set(sets_[part], system, state, dir_ / name);
-    entries_.push_back({state.t, static_cast<int>(part), name});
-  }
+  for (std::size_t part = 0; part < sets_.size(); ++part)
+    write_set(sets_[part], system, state, dir_ / (sets_[part].file_stem + "_" + frame_number(frame_) + ".vtu"));
+  add_entries(state.t);
+  write_pvd();
+}
+
+// The frame's entries in run.pvd (one per set), and the next frame number.
+void VtkWriter::add_entries(double t) {
+  for (std::size_t part = 0; part < sets_.size(); ++part)
+    entries_.push_back({t, static_cast<int>(part), sets_[part].file_stem + "_" + frame_number(frame_) + ".vtu"});
+  frame_times_.push_back(t);
   ++frame_;
+}
+
+nlohmann::json VtkWriter::save_frames() const { return {{"times", double_bits(frame_times_)}}; }
+
+void VtkWriter::restore_frames(const nlohmann::json& frames) {
+  entries_.clear();
+  frame_times_.clear();
+  frame_ = 0;
+  for (double t : doubles_from_bits(frames.at("times"))) add_entries(t);
   write_pvd();
 }
 

@@ -41,6 +41,9 @@ class VtkWriter final : public FrameWriter {
     std::string file;
   };
   void write_frame(System& system, const State& state) override;
+  nlohmann::json save_frames() const override;
+  void restore_frames(const nlohmann::json& frames) override;
+  void add_entries(double t);
   void write_set(const SetLayout& layout, System& system, const State& state, const std::filesystem::path& file);
   void write_pvd() const;
 
@@ -48,6 +51,7 @@ class VtkWriter final : public FrameWriter {
   std::filesystem::path dir_;
   std::vector<SetLayout> sets_;
   std::vector<PvdEntry> entries_;
+  std::vector<double> frame_times_;
   int frame_ = 0;
 };
 

@@ -31,6 +31,9 @@ struct RunCommandOptions {
   bool force = false;        ///< overwrite a folder that already holds results
   bool quiet = false;        ///< nothing but errors: no summary, no progress line
   std::string log = "text";  ///< progress on stderr: text (on a terminal only) or json (always)
+  int checkpoint_every = 0;  ///< accepted steps between checkpoints in OUT/checkpoints (0: none)
+  int checkpoint_keep = 2;   ///< newest checkpoints kept (0: all)
+  std::string restart;       ///< checkpoint to continue from ("" for none)
 };
 
 struct PlotArgs {

@@ -22,7 +22,17 @@ int main(int argc, char** argv) {
   CLI::App* run = app.add_subcommand("run", "run a scenario and write probes.csv and run.json");
   add_scenario_options(run);
   run->add_option("--out", run_options.out_dir, "output folder")->required();
-  run->add_flag("--force", run_options.force, "overwrite a folder that already holds results");
+  CLI::Option* force = run->add_flag("--force", run_options.force, "overwrite a folder that already holds results");
+  run->add_option("--checkpoint-every", run_options.checkpoint_every,
+                  "write a restart file OUT/checkpoints/step_N.ckpt every N accepted steps (and at Ctrl-C)")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--checkpoint-keep", run_options.checkpoint_keep,
+                  "keep the newest K checkpoints (0: all)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  run->add_option("--restart", run_options.restart,
+                  "continue the run in OUT from this checkpoint, exactly as it would have gone on")
+      ->excludes(force);
   run->add_flag("--quiet", run_options.quiet, "print nothing but errors (no progress line)");
   run->add_option("--log", run_options.log,
                   "progress on stderr: text (a line redrawn in place, when stderr is a terminal) or json "

@@ -42,6 +42,9 @@ int run_command(const ScenarioArgs& args, const RunCommandOptions& run_options) 
   const bool quiet = run_options.quiet;
   RunJobOptions options;
   options.force = run_options.force;
+  options.checkpoint_every = run_options.checkpoint_every;
+  options.checkpoint_keep = run_options.checkpoint_keep;
+  options.restart = run_options.restart;
   const std::unique_ptr<ProgressReporter> progress = progress_for(run_options, scenario.run.t_end);
   if (progress) options.observer = [&](const RunReport& so_far, const State& state) { progress->on_step(so_far, state.t); };
   install_interrupt_handlers();

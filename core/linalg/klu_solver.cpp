@@ -79,7 +79,32 @@ bool KluSolver::factor_fresh(const SparseMatrix& a) {
     free_numeric();
     return false;
   }
+  fresh_values_.assign(a.valuePtr(), a.valuePtr() + a.nonZeros());
   return true;
+}
+
+std::vector<double> KluSolver::save_state() const {
+  if (numeric_ == nullptr) return {};
+  return fresh_values_;
+}
+
+void KluSolver::restore_state(const SparseMatrix& pattern, std::span<const double> state) {
+  if (symbolic_ == nullptr) throw Error("klu: restore_state called before analyze");
+  if (pattern.nonZeros() != nonzeros_ || !pattern.isCompressed())
+    throw Error("klu: restore_state got a matrix whose pattern differs from the analyzed one");
+  free_numeric();
+  if (state.empty()) return;  // no pivot order was in use
+  if (state.size() != static_cast<std::size_t>(nonzeros_))
+    throw Error("klu: the saved solver state holds " + std::to_string(state.size()) + " values, expected " +
+                std::to_string(nonzeros_) + " (a checkpoint of another model?)");
+  fresh_values_.assign(state.begin(), state.end());
+  numeric_ = klu_factor(mutable_ptr(pattern.outerIndexPtr()), mutable_ptr(pattern.innerIndexPtr()),
+                        fresh_values_.data(), symbolic_, &common_);
+  if (numeric_ == nullptr || !(pivot_ratio() >= kSingularPivotRatio)) {
+    free_numeric();
+    throw Error("klu: the saved matrix no longer factors (a checkpoint of another model?)");
+  }
+  factorized_ = true;
 }
 
 double KluSolver::pivot_ratio() {

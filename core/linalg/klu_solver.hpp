@@ -9,7 +9,9 @@ namespace strand {
 /// Sparse LU by KLU (BTF + AMD ordering, partial pivoting). The pivot order found by the first
 /// factorization is reused by later ones (klu_refactor); when the reused pivots turn out poor,
 /// the matrix is factored afresh with new pivoting. Reports singular when a pivot is zero or
-/// min|u_ii| / max|u_ii| (after KLU's row scaling) is below 1e-14.
+/// min|u_ii| / max|u_ii| (after KLU's row scaling) is below 1e-14. Refactorizations depend on
+/// the pivot order, so the state for checkpoints is the matrix that was last factored afresh
+/// (klu_factor is deterministic): restore_state factors it afresh again.
 class KluSolver final : public LinearSolver {
  public:
   KluSolver();
@@ -21,6 +23,9 @@ class KluSolver final : public LinearSolver {
   void analyze(const SparseMatrix& a) override;
   bool factorize(const SparseMatrix& a) override;
   void solve(const Vector& b, Vector& x) override;
+  /// The values of the last fresh factorization whose pivots are in use (empty when none).
+  std::vector<double> save_state() const override;
+  void restore_state(const SparseMatrix& pattern, std::span<const double> state) override;
 
   /// Number of factorizations that chose new pivots (the first one, and every fallback from a
   /// refactorization whose reused pivots were poor).
@@ -39,6 +44,7 @@ class KluSolver final : public LinearSolver {
   int nonzeros_ = -1;
   bool factorized_ = false;
   int fresh_factorizations_ = 0;
+  std::vector<double> fresh_values_;  // the matrix values the pivot order in numeric_ came from
 };
 
 }  // namespace strand

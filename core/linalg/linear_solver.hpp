@@ -2,9 +2,11 @@
 // One interface over the sparse direct solvers: the pattern is analysed once,
 // the values are refactored at every Newton iteration.
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "core/types.hpp"
 
 namespace strand {
@@ -22,6 +24,16 @@ class LinearSolver {
   virtual bool factorize(const SparseMatrix& a) = 0;
   /// x = A^{-1} b with the last successful factorization. x and b may not alias.
   virtual void solve(const Vector& b, Vector& x) = 0;
+  /// What one factorization passes on to the next that changes its numbers (KLU's reused
+  /// pivot order), for checkpoints; empty for solvers that factor every matrix afresh.
+  virtual std::vector<double> save_state() const { return {}; }
+  /// Inverse of save_state, after analyze(): `pattern` has the analysed pattern (its values
+  /// are not used). Throws strand::Error when the state does not fit.
+  virtual void restore_state(const SparseMatrix& /*pattern*/, std::span<const double> state) {
+    if (!state.empty())
+      throw Error(name() + ": this solver keeps no state between factorizations, but " +
+                  std::to_string(state.size()) + " values were given to restore");
+  }
 };
 
 /// Names accepted by make_linear_solver, "auto" included.

@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "integrators/common/saved_vectors.hpp"
+
 namespace strand::generalized_alpha {
 
 AlphaCoefficients AlphaCoefficients::from_rho_inf(double rho_inf) {
@@ -146,6 +148,24 @@ StepReport GeneralizedAlphaIntegrator::step_end_of_step(System& system, State& s
   last_.x_ddot = x_ddot_;
   last_.aux = a_;
   return report;
+}
+
+std::vector<double> GeneralizedAlphaIntegrator::save_state() const {
+  SavedVectors out;
+  for (const Converged* c : {&last_, &before_last_}) {
+    out.scalar(c->valid ? 1.0 : 0.0).scalar(c->t);
+    for (const Vector* w : {&c->d, &c->v, &c->x_ddot, &c->aux}) out.vector(*w);
+  }
+  return out.values;
+}
+
+void GeneralizedAlphaIntegrator::restore_state(std::span<const double> state) {
+  SavedVectorsReader in("generalized_alpha", state, 2 * (2 + 4 * static_cast<std::size_t>(d_.size())));
+  for (Converged* c : {&last_, &before_last_}) {
+    c->valid = in.scalar() != 0.0;
+    c->t = in.scalar();
+    for (Vector* w : {&c->d, &c->v, &c->x_ddot, &c->aux}) in.vector(*w, d_.size());
+  }
 }
 
 }  // namespace strand::generalized_alpha

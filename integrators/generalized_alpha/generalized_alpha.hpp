@@ -54,6 +54,10 @@ class GeneralizedAlphaIntegrator final : public Integrator {
   /// Sizes the work vectors; a_0 from M a_0 = (F − P)_0 (the auxiliary a_0 = ẍ_0 too).
   StepReport start(System& system, State& state) override;
   StepReport step(System& system, State& state, double dt) override;
+  /// end_of_step's last two converged states: [valid, t, d, v, ẍ, a] each (also kept, unused,
+  /// for interpolated_state).
+  std::vector<double> save_state() const override;
+  void restore_state(std::span<const double> state) override;
 
  private:
   StepReport step_interpolated_state(System& system, State& state, double dt);

@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "integrators/common/saved_vectors.hpp"
+
 namespace strand::hht {
 
 HhtSettings HhtSettings::from_alpha(double alpha) {
@@ -94,6 +96,24 @@ StepReport HhtIntegrator::step(System& system, State& state, double dt) {
   last_.v = v_;
   last_.force = f_;  // (F − P) at the accepted iterate: the last residual() was evaluated there
   return report;
+}
+
+std::vector<double> HhtIntegrator::save_state() const {
+  SavedVectors out;
+  for (const Converged* c : {&last_, &before_last_}) {
+    out.scalar(c->valid ? 1.0 : 0.0).scalar(c->t);
+    for (const Vector* w : {&c->d, &c->v, &c->force}) out.vector(*w);
+  }
+  return out.values;
+}
+
+void HhtIntegrator::restore_state(std::span<const double> state) {
+  SavedVectorsReader in("hht", state, 2 * (2 + 3 * static_cast<std::size_t>(d_.size())));
+  for (Converged* c : {&last_, &before_last_}) {
+    c->valid = in.scalar() != 0.0;
+    c->t = in.scalar();
+    for (Vector* w : {&c->d, &c->v, &c->force}) in.vector(*w, d_.size());
+  }
 }
 
 }  // namespace strand::hht

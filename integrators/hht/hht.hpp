@@ -37,6 +37,9 @@ class HhtIntegrator final : public Integrator {
   /// step accepted by Newton was rejected afterwards (an error control) and is redone from
   /// the state before — else it is evaluated at the state.
   StepReport step(System& system, State& state, double dt) override;
+  /// The last two converged states with their (F − P): [valid, t, d, v, force] each.
+  std::vector<double> save_state() const override;
+  void restore_state(std::span<const double> state) override;
 
  private:
   /// A converged state and its force vector F − P.
