@@ -124,14 +124,22 @@ RunReport run_time_loop(Scenario& scenario, System& system, const LoopOptions& o
     record(sample_probes(scenario, system, state));
     if (options.observer) options.observer(report, state);  // the initial state (steps = 0)
   }
+  // Returns false (the run stops, its results kept) when the checkpoint cannot be written.
   const auto checkpoint = [&] {
     LoopState s{state, dt, good_since_cut, since_record, recorded_last, report, checks.save_state(),
                 scenario.integrator->save_state(), system.save_controller_states(), system.save_solver_state()};
-    options.checkpoint(s);
+    try {
+      options.checkpoint(s);
+    } catch (const Error& e) {
+      report.message = "at t = " + std::to_string(state.t) + ", step " + std::to_string(report.steps) +
+                       ": cannot write the checkpoint: " + e.what();
+      return false;
+    }
+    return true;
   };
   while (end - state.t > 1e-12 * end) {
     if (interrupt_requested()) {
-      if (options.checkpoint) checkpoint();
+      if (options.checkpoint && !checkpoint()) break;
       report.interrupted = true;
       report.message = "interrupted at t = " + std::to_string(state.t) + " after " + std::to_string(report.steps) + " steps";
       break;
@@ -175,7 +183,9 @@ RunReport run_time_loop(Scenario& scenario, System& system, const LoopOptions& o
       recorded_last = true;
     }
     if (options.observer) options.observer(report, state);
-    if (options.checkpoint && options.checkpoint_every > 0 && report.steps % options.checkpoint_every == 0) checkpoint();
+    if (options.checkpoint && options.checkpoint_every > 0 && report.steps % options.checkpoint_every == 0 &&
+        !checkpoint())
+      break;
   }
   if (!recorded_last) record(sample_probes(scenario, system, state));
   report.checks = checks.results();

@@ -61,7 +61,8 @@ struct LoopState {
 };
 
 /// Called with the loop's state after an accepted step (once the sink and observer have
-/// seen it), or when interrupted, before the last row.
+/// seen it), or when interrupted, before the last row. A strand::Error it throws stops the
+/// run as failed (RunReport::message), with the results so far kept.
 using CheckpointSink = std::function<void(const LoopState& state)>;
 
 struct LoopOptions {

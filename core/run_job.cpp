@@ -72,12 +72,10 @@ Checkpoint checkpoint_for(const Scenario& scenario, const fs::path& file) {
 // Step number of a checkpoint file name step_NNNNNNNNN.ckpt (-1 for any other name).
 long checkpoint_step(const fs::path& file) {
   const std::string name = file.filename().string();
-  if (name.size() != 19 || name.rfind("step_", 0) != 0 || file.extension() != ".ckpt") return -1;
-  try {
-    return std::stol(name.substr(5, 9));
-  } catch (const std::exception&) {
-    return -1;
-  }
+  if (name.rfind("step_", 0) != 0 || file.extension() != ".ckpt") return -1;
+  const std::string digits = name.substr(5, name.size() - 5 - 5);
+  if (digits.empty() || digits.size() > 18 || digits.find_first_not_of("0123456789") != std::string::npos) return -1;
+  return std::stol(digits);
 }
 
 // Removes checkpoints older than `step` beyond the newest keep - 1 of them; later ones (left
@@ -110,6 +108,9 @@ RunReport run_job(Scenario& scenario, const fs::path& out_dir, const RunJobOptio
       if (fs::exists(out_dir / name) && !options.force)
         throw Error(out_dir.string() + ": already holds results (" + name + "); use --force to overwrite");
   const fs::path checkpoint_dir = out_dir / "checkpoints";
+  if (!resume && fs::is_directory(checkpoint_dir))  // --force: an earlier run's checkpoints go with its results
+    for (const auto& entry : fs::directory_iterator(checkpoint_dir))
+      if (checkpoint_step(entry.path()) >= 0) fs::remove(entry.path(), ec);
   if (options.checkpoint_every > 0) {
     fs::create_directories(checkpoint_dir, ec);
     if (ec) throw Error(checkpoint_dir.string() + ": cannot create the folder: " + ec.message());

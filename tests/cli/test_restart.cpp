@@ -143,6 +143,29 @@ TEST(Restart, VtkSeriesContinuesAsUninterrupted) {
   fs::remove_all(r.copy);
 }
 
+TEST(Restart, GeometryFramesContinueAsUninterrupted) {
+  // glTF keeps every frame in memory until the end (the checkpoint holds their centerlines);
+  // OBJ writes a file per frame. Both list the frames in frames.csv.
+  for (const std::string format : {"gltf2", "obj"}) {
+    const std::string args = kClosedLoop + " --set run.t_end=9 --set 'output.geometry={format: " + format +
+                             ", radius: 0.2, every: 4}'";
+    const fs::path full = fresh_dir("geometry_" + format);
+    ASSERT_EQ(test::run_strand("run " + args + " --out " + full.string() + " --checkpoint-every 5 --checkpoint-keep 0 --quiet").code, 0);
+    const std::vector<fs::path> all = checkpoints_in(full);
+    ASSERT_GE(all.size(), 3u);
+    const Runs r = restart_in_copy(full, all[2], args, "geometry_" + format, 5);
+    ASSERT_EQ(r.restarted.code, 0) << r.restarted.output;
+    int files = 0;
+    for (const auto& e : fs::directory_iterator(full / "geometry")) {
+      ++files;
+      EXPECT_EQ(bytes_of(r.copy / "geometry" / e.path().filename()), bytes_of(e.path())) << format << ": " << e.path().filename();
+    }
+    EXPECT_EQ(files, format == "obj" ? 1 + 9 : 3);  // frames.csv and 9 frames; or with deformed.gltf and .bin
+    fs::remove_all(full);
+    fs::remove_all(r.copy);
+  }
+}
+
 TEST(Restart, KluReusedPivotOrderIsRestored) {
   // KLU refactors with the pivot order of its last fresh factorization: restored from the
   // matrix saved in the checkpoint.
@@ -209,6 +232,13 @@ TEST(Restart, KeepsTheNewestCheckpoints) {
   EXPECT_EQ(left[0].filename(), "step_000000015.ckpt");  // 20 steps, every 3rd: 3, 6, ..., 18
   EXPECT_EQ(left[1].filename(), "step_000000018.ckpt");
   for (const auto& e : fs::directory_iterator(out / "checkpoints")) EXPECT_EQ(e.path().extension(), ".ckpt") << e.path();
+  // A new run over these results (--force) removes them with the results it replaces.
+  ASSERT_EQ(test::run_strand("run " + kClosedLoop + " --set run.t_end=6 --out " + out.string() +
+                             " --force --checkpoint-every 7 --quiet").code, 0);
+  const std::vector<fs::path> after = checkpoints_in(out);
+  ASSERT_EQ(after.size(), 2u);
+  EXPECT_EQ(after[0].filename(), "step_000000007.ckpt");
+  EXPECT_EQ(after[1].filename(), "step_000000014.ckpt");
   fs::remove_all(out);
 }
 
@@ -249,6 +279,21 @@ TEST(Restart, CtrlCWritesACheckpointToContinueFrom) {
   const auto j2 = nlohmann::json::parse(bytes_of(out / "run.json"));
   EXPECT_GT(j2["steps"].get<int>(), c.loop.report.steps);
   EXPECT_EQ(count, j2["steps"].get<long>() + 1);  // every step recorded, and t = 0
+  fs::remove_all(out);
+}
+
+TEST(Restart, ACheckpointThatCannotBeWrittenStopsTheRunWithItsResults) {
+  const fs::path out = fresh_dir("unwritable");
+  fs::create_directories(out / "checkpoints" / "step_000000010.ckpt.tmp");  // a folder where the file goes
+  const Result r = test::run_strand("run " + kClosedLoop + " --out " + out.string() + " --checkpoint-every 10");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("cannot write the checkpoint"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("step_000000010.ckpt.tmp"), std::string::npos) << r.output;
+  const auto j = nlohmann::json::parse(bytes_of(out / "run.json"));
+  EXPECT_EQ(j["status"], "failed");
+  EXPECT_EQ(j["steps"], 10);
+  const std::string csv = bytes_of(out / "probes.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 11);  // header, t = 0 and 10 steps
   fs::remove_all(out);
 }
 
