@@ -68,7 +68,7 @@ void alias_if_free(Model& model, const std::string& alias, int node) {
 
 ParamSchema geometry_set_schema() {
   ParamSchema s;
-  s.text("file", "geometry file with line primitives (OBJ, glTF, ...), relative to the scenario file");
+  s.text("file", "geometry file with line primitives (OBJ .obj or glTF 2 .gltf/.glb), relative to the scenario file");
   s.text("group", "the group (OBJ object or group, glTF node) of the centerline; optional when the file has one")
       .optional();
   s.real("element_size", "largest element length; each segment gets ceil(length / element_size) elements")

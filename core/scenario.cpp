@@ -245,6 +245,9 @@ class ScenarioBuilder final : public BuildContext {
   }
 
   std::string type_of(const YAML::Node& block, const std::string& path, const std::string& k) {
+    // (operator[] on a scalar or a list throws yaml-cpp's own exception: found by tests/fuzz)
+    if (!block.IsMap())
+      throw error_at(block, path, "expected a map with the key 'type' (a " + k + " type: " + join_names(reg_.names(k)) + ")");
     const YAML::Node t = block["type"];
     if (!t) throw error_at(block, path, "missing required key 'type' (a " + k + " type: " +
                                             join_names(reg_.names(k)) + ")");

@@ -1,12 +1,18 @@
 #include "core/geometry/centerline_file.hpp"
 
+#include <assimp/BaseImporter.h>
+#include <assimp/IOSystem.hpp>
 #include <assimp/Importer.hpp>
+#include <assimp/importerdesc.h>
 #include <assimp/scene.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
+#include <exception>
 #include <limits>
 #include <map>
+#include <memory>
 #include <set>
 #include <stdexcept>
 
@@ -54,10 +60,22 @@ std::string group_name(const aiNode& node, const aiMesh& mesh, std::size_t index
   return "mesh" + std::to_string(index);
 }
 
+// assimp does not validate what its readers return unless asked to; a hostile file must
+// not make us read past a mesh's vertices.
+void check_indices(const aiMesh& mesh, const aiFace& face, const std::string& group) {
+  for (unsigned k = 0; k < face.mNumIndices; ++k)
+    if (!mesh.mVertices || face.mIndices[k] >= mesh.mNumVertices)
+      throw std::runtime_error("group '" + group + "': a primitive refers to vertex " +
+                               std::to_string(face.mIndices[k]) + " of " + std::to_string(mesh.mNumVertices));
+}
+
 void collect(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& parent,
              std::vector<std::pair<std::string, RawGroup>>& groups) {
   const Eigen::Matrix4d transform = parent * to_eigen(node.mTransformation);
   for (unsigned i = 0; i < node.mNumMeshes; ++i) {
+    if (node.mMeshes[i] >= scene.mNumMeshes)
+      throw std::runtime_error("node '" + std::string(node.mName.C_Str()) + "' refers to mesh " +
+                               std::to_string(node.mMeshes[i]) + " of " + std::to_string(scene.mNumMeshes));
     const aiMesh& mesh = *scene.mMeshes[node.mMeshes[i]];
     const std::string name = group_name(node, mesh, node.mMeshes[i]);
     auto it = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == name; });
@@ -65,6 +83,7 @@ void collect(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& pa
     RawGroup& group = it->second;
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
+      check_indices(mesh, face, name);
       if (face.mNumIndices == 1) {
         group.points.push_back(file_point(mesh.mVertices[face.mIndices[0]], transform));
       } else if (face.mNumIndices == 2) {
@@ -76,6 +95,17 @@ void collect(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& pa
     }
   }
   for (unsigned c = 0; c < node.mNumChildren; ++c) collect(scene, *node.mChildren[c], transform, groups);
+}
+
+// Coordinates beyond single precision (1e39) are read as infinite, and a transform can make
+// them so: a centerline needs finite points.
+void check_finite(const std::string& name, const RawGroup& group) {
+  auto finite = [](const Eigen::Vector3d& p) { return p.allFinite(); };
+  const bool ok = std::all_of(group.points.begin(), group.points.end(), finite) &&
+                  std::all_of(group.segments.begin(), group.segments.end(),
+                              [&](const auto& s) { return finite(s.first) && finite(s.second); });
+  if (!ok)
+    throw std::runtime_error("group '" + name + "' has a point with a coordinate that is not a finite number");
 }
 
 // Index of p among vertices (within tolerance), adding it when new.
@@ -156,6 +186,38 @@ double size_of(const std::vector<std::pair<std::string, RawGroup>>& groups) {
   return lo.allFinite() && hi.allFinite() ? (hi - lo).norm() : 0.0;
 }
 
+// The one assimp reader for a centerline file, chosen by the file's extension: OBJ or glTF 2,
+// the formats that carry line primitives and that tests/fuzz fuzzes. Never assimp's guess
+// from the content, which hands a file to any of its ~40 readers (its PLY reader hangs on
+// some 200-byte files), nor the other formats (assimp 5.2 reads no lines from PLY or STL).
+Assimp::BaseImporter& reader_for(Assimp::Importer& importer, const std::filesystem::path& file) {
+  std::string extension = file.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  const char* name = extension == ".obj"                          ? "Wavefront Object Importer"
+                     : extension == ".gltf" || extension == ".glb" ? "glTF2 Importer"
+                                                                   : nullptr;
+  if (!name)
+    throw std::runtime_error(file.string() + ": the centerline file must be OBJ (.obj) or glTF 2 (.gltf, .glb), not '" +
+                             extension + "'");
+  for (std::size_t i = 0; i < importer.GetImporterCount(); ++i)
+    if (std::string(importer.GetImporterInfo(i)->mName) == name) return *importer.GetImporter(i);
+  throw std::runtime_error(file.string() + ": this assimp has no " + name);
+}
+
+// The reader's message; for an exception that is not its own (std::bad_alloc) it says only
+// "Internal error", so the exception's text.
+std::string read_error(const Assimp::BaseImporter& reader) {
+  if (reader.GetException()) {
+    try {
+      std::rethrow_exception(reader.GetException());
+    } catch (const std::exception& e) {
+      return e.what();
+    } catch (...) {
+    }
+  }
+  return reader.GetErrorText();
+}
+
 }  // namespace
 
 const LineGroup* CenterlineFile::find(const std::string& group) const {
@@ -172,12 +234,22 @@ std::vector<std::string> CenterlineFile::group_names() const {
 
 CenterlineFile read_centerline_file(const std::filesystem::path& file) {
   Assimp::Importer importer;
-  // No post-processing: triangulation or vertex joining would drop or merge line primitives.
-  const aiScene* scene = importer.ReadFile(file.string(), 0);
+  Assimp::BaseImporter& reader = reader_for(importer, file);
+  if (!importer.GetIOHandler()->Exists(file.string().c_str()))
+    throw std::runtime_error(file.string() + ": cannot read the geometry file: Unable to open file");
+  // The reader alone, with no post-processing: triangulation or vertex joining would drop or
+  // merge line primitives.
+  const std::unique_ptr<aiScene> owned(reader.ReadFile(&importer, file.string(), importer.GetIOHandler()));
+  const aiScene* scene = owned.get();
   if (!scene || !scene->mRootNode)
-    throw std::runtime_error(file.string() + ": cannot read the geometry file: " + importer.GetErrorString());
+    throw std::runtime_error(file.string() + ": cannot read the geometry file: " + read_error(reader));
   std::vector<std::pair<std::string, RawGroup>> raw;
-  collect(*scene, *scene->mRootNode, Eigen::Matrix4d::Identity(), raw);
+  try {
+    collect(*scene, *scene->mRootNode, Eigen::Matrix4d::Identity(), raw);
+    for (const auto& [name, g] : raw) check_finite(name, g);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(file.string() + ": " + e.what());
+  }
 
   CenterlineFile out;
   out.file = file.string();

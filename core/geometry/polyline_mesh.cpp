@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace strand::geometry {
 
@@ -18,12 +19,18 @@ PolylineMesh mesh_polylines(std::span<const Eigen::Vector2d> vertices, const std
     }
     return mesh.node_of_vertex[v];
   };
+  double total = 0.0;  // elements so far, as a double: a tiny size must not overflow the count
   for (const auto& line : polylines) {
     for (std::size_t k = 0; k + 1 < line.size(); ++k) {
       const Eigen::Vector2d a = vertices[line[k]], b = vertices[line[k + 1]];
       const double length = (b - a).norm();
       if (!(length > 0.0)) throw std::invalid_argument("a segment has zero length");
-      const int elements = std::max(1, static_cast<int>(std::ceil(length / element_size - 1e-9)));
+      const double count = std::max(1.0, std::ceil(length / element_size - 1e-9));
+      total += count;
+      if (!(total <= kMaxElements))
+        throw std::invalid_argument("the element size gives more than " + std::to_string(kMaxElements) +
+                                    " elements; choose a larger element_size");
+      const int elements = static_cast<int>(count);
       const int intervals = elements * (nodes_per_element - 1);
       std::vector<int> nodes = {vertex_node(line[k])};
       for (int i = 1; i < intervals; ++i) {

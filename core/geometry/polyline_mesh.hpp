@@ -15,9 +15,13 @@ struct PolylineMesh {
   std::vector<int> connectivity;       ///< nodes_per_element node numbers per element
 };
 
+/// The most elements one call meshes (as many as a `line:` element set may have).
+inline constexpr int kMaxElements = 10000000;
+
 /// polylines list indices into vertices. nodes_per_element >= 2: the nodes of an element are
 /// equally spaced along its segment (end, middle, end for three). Throws std::invalid_argument
-/// for element_size <= 0, nodes_per_element < 2 or a zero-length segment.
+/// for element_size <= 0, nodes_per_element < 2, a zero-length segment or more than
+/// kMaxElements elements.
 PolylineMesh mesh_polylines(std::span<const Eigen::Vector2d> vertices, const std::vector<std::vector<int>>& polylines,
                             double element_size, int nodes_per_element);
 

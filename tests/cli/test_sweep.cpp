@@ -168,8 +168,11 @@ TEST(Sweep, InterruptKeepsTheFinishedRows) {
 TEST(Sweep, TwoMpiProcessesWriteTheThreadedFile) {
   const auto threads = fresh_dir("mpi_threads"), ranks = fresh_dir("mpi_ranks");
   ASSERT_EQ(strand_cmd("sweep " + kSmallSweep + " --jobs 2 --out " + threads.string()).code, 0);
-  const Result r = shell(std::string(STRAND_TEST_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 " +
-                         STRAND_EXECUTABLE + " sweep " + kSmallSweep + " --mpi --out " + ranks.string());
+  // Under AddressSanitizer (otherwise ignored): full allocation stacks for the ranks, so that
+  // tests/sanitizers/lsan.supp can name Open MPI's own leaks.
+  const Result r = shell("ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:fast_unwind_on_malloc=0\" " + std::string(STRAND_TEST_MPIEXEC) +
+                         " --allow-run-as-root --oversubscribe -np 2 " + STRAND_EXECUTABLE + " sweep " + kSmallSweep +
+                         " --mpi --out " + ranks.string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(test::read_file((ranks / "sweep.csv").string()), test::read_file((threads / "sweep.csv").string()));
   EXPECT_EQ(json_file(ranks / "sweep.json")["ranks"], 2);

@@ -1,6 +1,7 @@
 // The bad-input corpus: every file in cases/ is a malformed scenario whose first line says
 // the message it must produce ("# expect: {file}:LINE:COL key: ..." — a prefix of the
-// message). Each must fail to load with exactly that message, and `strand validate` must
+// message; {dir} is the file's folder, where cases/geometry/ holds the geometry files some
+// cases read). Each must fail to load with exactly that message, and `strand validate` must
 // exit with code 2 and print it — never crash, hang or accept the file.
 #include <gtest/gtest.h>
 #include <filesystem>
@@ -22,14 +23,18 @@ std::vector<fs::path> case_files() {
   return files;
 }
 
-// The expected message prefix, with {file} replaced by the file's path.
+// The expected message prefix, with {file} replaced by the file's path and {dir} by its folder.
 std::string expectation(const fs::path& file) {
   const std::string text = test::read_file(file.string());
   const std::string tag = "# expect: ";
   EXPECT_EQ(text.rfind(tag, 0), 0u) << file << " must start with '" << tag << "'";
   std::string expected = text.substr(tag.size(), text.find('\n') - tag.size());
-  const auto at = expected.find("{file}");
-  if (at != std::string::npos) expected.replace(at, 6, file.string());
+  auto replace = [&](const std::string& placeholder, const std::string& with) {
+    for (auto at = expected.find(placeholder); at != std::string::npos; at = expected.find(placeholder, at + with.size()))
+      expected.replace(at, placeholder.size(), with);
+  };
+  replace("{file}", file.string());
+  replace("{dir}", file.parent_path().string());
   return expected;
 }
 

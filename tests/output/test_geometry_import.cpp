@@ -193,8 +193,22 @@ TEST_F(GeometryImport, FileWithoutLinesSaysSo) {
 TEST_F(GeometryImport, UnreadableFilesGiveAssimpsMessage) {
   EXPECT_CONTAINS(error_of("file: " + (dir_ / "missing.obj").string() + ", element_size: 1"),
                   (dir_ / "missing.obj").string() + ": cannot read the geometry file: Unable to open file");
+  const std::string broken = file("broken.gltf", "{\"asset\": ");
+  EXPECT_CONTAINS(error_of("file: " + broken + ", element_size: 1"), broken + ": cannot read the geometry file: ");
+}
+
+// The extension picks the reader; assimp never guesses another from the content.
+TEST_F(GeometryImport, OnlyObjAndGltfAreRead) {
   const std::string unknown = file("frame.xyz123", "nothing");
-  EXPECT_CONTAINS(error_of("file: " + unknown + ", element_size: 1"), "No suitable reader found");
+  EXPECT_CONTAINS(error_of("file: " + unknown + ", element_size: 1"),
+                  unknown + ": the centerline file must be OBJ (.obj) or glTF 2 (.gltf, .glb), not '.xyz123'");
+  const std::string obj_in_gltf = file("frame.gltf", kFrameObj);  // assimp would guess OBJ
+  EXPECT_CONTAINS(error_of("file: " + obj_in_gltf + ", element_size: 1"),
+                  obj_in_gltf + ": cannot read the geometry file: ");
+  const std::string upper = file("FRAME.OBJ", kFrameObj);
+  const Scenario sc = test::scenario_from_text(scenario("    - {name: c, " + std::string(kBeam) + ", geometry: {file: " +
+                                                        upper + ", group: column, element_size: 1}}\n"));
+  EXPECT_EQ(sc.model.element_sets.at(0).elements.size(), 3u);
 }
 
 TEST_F(GeometryImport, AGroupOutOfThePlaneIsAnError) {
@@ -209,6 +223,28 @@ TEST_F(GeometryImport, LineGeometryAndConnectivityAreExclusive) {
       "model:\n  element_sets:\n    - {name: b, " + std::string(kBeam) + ", line: {from: [0, 0], to: [1, 0], elements: 1}, " +
       "geometry: {file: " + obj + ", group: column, element_size: 1}}\nintegrator: {type: newmark}\nrun: {t_end: 1, dt: 0.1}\n");
   EXPECT_CONTAINS(e, "model.element_sets[0]: give exactly one of 'line', 'geometry' and 'connectivity'");
+}
+
+// Files the glTF fuzzer found on which assimp asks for tens of gigabytes
+// (docs/security.md). Under a 2 GB address-space limit the request fails, and strand says
+// so with exit code 2. Not under AddressSanitizer: it needs terabytes of address space, and
+// there a failed allocation aborts instead of throwing std::bad_alloc.
+TEST_F(GeometryImport, AssimpsHugeAllocationsAreAReadErrorUnderAMemoryLimit) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer: no address-space limit possible, and a failed allocation aborts";
+#endif
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(STRAND_SOURCE_DIR) / "tests" / "fuzz" / "assimp-oom")) {
+    ++files;
+    const std::string gltf = e.path().string();
+    test::write_text(dir_ / "s.yaml", scenario("    - {name: b, " + std::string(kBeam) + ", geometry: {file: " + gltf +
+                                               ", element_size: 1}}\n"));
+    const test::CommandResult r =
+        test::run_shell("ulimit -v 2000000 && " + std::string(STRAND_EXECUTABLE) + " validate " + (dir_ / "s.yaml").string());
+    EXPECT_EQ(r.code, 2) << gltf << ": " << r.output;
+    EXPECT_CONTAINS(r.output, gltf + ": cannot read the geometry file: std::bad_alloc");
+  }
+  EXPECT_GE(files, 1);
 }
 
 }  // namespace

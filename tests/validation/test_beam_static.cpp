@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <numbers>
 #include <sstream>
 
@@ -42,6 +43,7 @@ Scenario load(const std::string& file, const std::vector<std::string>& overrides
 
 /// The recorded probes of a run (every accepted load step) and its report.
 struct Recorded {
+  std::shared_ptr<const Scenario> scenario;  // report.checks point to its check specs
   RunReport report;
   std::vector<std::string> names;  // probe names, column k + 1
   std::vector<std::vector<double>> rows;
@@ -60,11 +62,12 @@ struct Recorded {
 };
 
 Recorded run(const std::string& file, const std::vector<std::string>& overrides) {
-  Scenario scenario = load(file, overrides);
-  System system(scenario.model, scenario.run.solver);
+  auto scenario = std::make_shared<Scenario>(load(file, overrides));
+  System system(scenario->model, scenario->run.solver);
   Recorded out;
-  for (const auto& p : scenario.output.probes) out.names.push_back(p.name);
-  out.report = run_time_loop(scenario, system, [&](const std::vector<double>& row) { out.rows.push_back(row); });
+  out.scenario = scenario;
+  for (const auto& p : scenario->output.probes) out.names.push_back(p.name);
+  out.report = run_time_loop(*scenario, system, [&](const std::vector<double>& row) { out.rows.push_back(row); });
   EXPECT_TRUE(out.report.completed) << file << ": " << out.report.message;
   return out;
 }

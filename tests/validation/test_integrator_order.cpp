@@ -368,7 +368,8 @@ TEST(IntegratorDissipation, AmplitudeDecayOfLongRunsIsThePapersRecursion) {
       const double radius = spectral_radius(a);
       // N steps such that radius^(2N) >= 1e-60: the residual norms (sums of squares) stay far
       // above the underflow at 1e-154, where ||R|| would read 0 and Newton "converge".
-      const int n = std::min(200, static_cast<int>(30.0 / std::max(1e-9, -std::log10(radius))));
+      // (The minimum in double: for radius 1, 30 / 1e-9 does not fit an int.)
+      const int n = static_cast<int>(std::min(200.0, 30.0 / std::max(1e-9, -std::log10(radius))));
       const auto run = oscillator_run(scheme, omega_dt, 2 * n);
       const auto energy = [&](double x, double v) { return std::hypot(x, v); };  // ω = 1
       const double measured = std::pow(energy(run[2 * n][0], run[2 * n][1]) / energy(run[n][0], run[n][1]), 1.0 / n);
