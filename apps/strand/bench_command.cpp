@@ -179,6 +179,8 @@ int bench_newton_command(const BenchNewtonOptions& o) {
   j["step_cuts"] = report.cuts.size();
   j["solver"] = scenario.run.solver;
   j["solver_used"] = solver_used;
+  // ||R|| of the last step's Newton iterations, for the convergence order at this size.
+  j["last_step_residuals"] = report.last_residuals;
   j["threads"] = threads_of(scenario.run);
   j["hardware_threads"] = std::thread::hardware_concurrency();
   j["overrides"] = o.overrides;

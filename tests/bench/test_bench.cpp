@@ -232,3 +232,24 @@ TEST(BenchScript, QuickRunRendersTheDocSectionFromItsJson) {
 
 }  // namespace
 }  // namespace strand
+
+namespace strand {
+namespace {
+
+// A stiff beam (EA = 1e8) under a tiny tip force (1e-3) from rest: 1e-8 of the predictor's
+// ||R|| lies below the round-off of the internal forces (≈ ε·EA per equation), so Newton
+// stalls there. The round-off plateau ends it as converged; without it the step fails.
+TEST(BenchNewton, RoundoffPlateauEndsNewtonWhereTheRatioTestCannot) {
+  const std::string stiff = "bench newton --elements 100 --steps 3 --set model.element_sets.beam.E=1e8 "
+                            "--set loads.tip.value=1e-3 --set run.dt=1e-3 --set run.t_end=0.03";
+  const auto with_plateau = run_strand(stiff + " --json");
+  ASSERT_EQ(with_plateau.code, 0) << with_plateau.output;
+  const json j = json::parse(with_plateau.output);
+  EXPECT_EQ(j["step_cuts"], 0);
+  const auto without = run_strand(stiff + " --set integrator.roundoff_plateau=0");
+  EXPECT_NE(without.code, 0) << without.output;
+  EXPECT_NE(without.output.find("Newton did not converge"), std::string::npos) << without.output;
+}
+
+}  // namespace
+}  // namespace strand

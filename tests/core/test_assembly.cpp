@@ -2,6 +2,7 @@
 // arbitrary coefficients, mass, controller couplings, fixed DOFs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "core/system.hpp"
@@ -169,6 +170,96 @@ void run_random_mesh(unsigned seed) {
 
 TEST(Assembly, EqualsDenseReferenceOnRandomMeshes) {
   for (unsigned seed = 1; seed <= 40; ++seed) run_random_mesh(seed);
+}
+
+}  // namespace
+}  // namespace strand
+
+namespace strand {
+namespace {
+
+// A chain of `count` random linear elements (3 DOFs per node, nodes i and i+1), plus random
+// elements that join far-apart nodes so the coloring meets nodes shared by many elements.
+Model random_chain(int count, unsigned seed, int far_links) {
+  std::mt19937 rng(seed);
+  Model model;
+  for (int i = 0; i <= count; ++i) model.add_node("n" + std::to_string(i), {double(i), 0.0});
+  ElementSet set;
+  set.name = "chain";
+  set.nodes_per_element = 2;
+  set.node_dofs = {"ux", "uy", "rz"};
+  set.dofs_per_element = 6;
+  set.velocity_dependent = true;
+  std::uniform_int_distribution<int> node(0, count);
+  for (int e = 0; e < count + far_links; ++e) {
+    const int a = e < count ? e : 0;  // the far links all start at node 0: > 64 share it
+    const int b = e < count ? e + 1 : std::max(2, node(rng));
+    for (int n : {a, b}) {
+      set.nodes.push_back(n);
+      for (const auto& name : set.node_dofs) set.dofs.push_back(model.dof(n, name));
+    }
+    set.elements.emplace_back(std::make_unique<RandomLinearElement>(6, rng), nullptr);
+  }
+  model.element_sets.push_back(std::move(set));
+  return model;
+}
+
+TEST(Assembly, ColorsShareNoEquationAndCoverEveryElementOnce) {
+  for (int far_links : {0, 100}) {
+    Model model = random_chain(5000, 3u, far_links);
+    const DofMap dofs(model);
+    const Assembler assembler(model, dofs);
+    const auto order = assembler.element_order(0);
+    const auto begin = assembler.color_begin(0);
+    std::vector<int> seen(model.element_sets[0].elements.size(), 0);
+    for (int e : order) ++seen[static_cast<std::size_t>(e)];
+    EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int k) { return k == 1; }));
+    for (std::size_t c = 0; c + 1 < begin.size(); ++c) {
+      if (static_cast<int>(c) == Assembler::kUncoloredGroup) continue;  // serial by design
+      std::vector<char> used(static_cast<std::size_t>(dofs.equation_count()), 0);
+      for (int i = begin[c]; i < begin[c + 1]; ++i)
+        for (DofId d : model.element_sets[0].element_dofs(static_cast<std::size_t>(order[i]))) {
+          const int eq = dofs.equation(d);
+          if (eq < 0) continue;
+          EXPECT_FALSE(used[static_cast<std::size_t>(eq)]) << "color " << c << " shares equation " << eq;
+          used[static_cast<std::size_t>(eq)] = 1;
+        }
+    }
+    if (far_links == 0) EXPECT_EQ(begin.size(), 3u) << "a chain takes two colors";
+    else EXPECT_EQ(static_cast<int>(begin.size()), Assembler::kUncoloredGroup + 2) << "node 0 is shared by > 64";
+  }
+}
+
+TEST(Assembly, ThreadCountChangesNoBitAboveOneThreadAndOnlyRoundOffAgainstOne) {
+  // 5000 elements (> the 2048 from which a set is assembled in parallel), 100 of them on node 0.
+  Model model = random_chain(5000, 4u, 100);
+  std::mt19937 rng(9u);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const MatrixCoefficients coef{0.7, 0.3, 1.9};
+  std::vector<Vector> forces;
+  std::vector<std::vector<double>> values;
+  Vector d, v;
+  for (int threads : {1, 2, 3}) {
+    System system(model, "klu", threads);
+    if (d.size() == 0) {
+      d.resize(system.size());
+      v.resize(system.size());
+      for (int i = 0; i < system.size(); ++i) d[i] = u(rng), v[i] = u(rng);
+    }
+    Vector force;
+    system.evaluate(0.0, d, v, force, &coef);
+    forces.push_back(force);
+    values.emplace_back(system.jacobian().valuePtr(), system.jacobian().valuePtr() + system.jacobian().nonZeros());
+  }
+  EXPECT_TRUE(forces[1] == forces[2]);
+  EXPECT_TRUE(values[1] == values[2]);
+  EXPECT_LT((forces[0] - forces[1]).lpNorm<Eigen::Infinity>(), 1e-12 * forces[0].lpNorm<Eigen::Infinity>());
+  double worst = 0.0, largest = 0.0;
+  for (std::size_t i = 0; i < values[0].size(); ++i) {
+    worst = std::max(worst, std::abs(values[0][i] - values[1][i]));
+    largest = std::max(largest, std::abs(values[0][i]));
+  }
+  EXPECT_LT(worst, 1e-12 * largest);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Tests of every linear solver backend behind the LinearSolver interface.
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/linalg/banded_lu_solver.hpp"
 #include "core/linalg/cholmod_solver.hpp"
 #include "core/linalg/klu_solver.hpp"
 #include "core/linalg/linear_solver.hpp"
@@ -349,6 +351,72 @@ TEST(MakeLinearSolver, AutoPicksBySizeAndSymmetry) {
   EXPECT_EQ(make_linear_solver("auto", 1, true)->name(), "dense");
   EXPECT_EQ(make_linear_solver("auto", 5000, false)->name(), "klu");
   EXPECT_EQ(make_linear_solver("auto", 5000, true)->name(), "cholmod");
+}
+
+}  // namespace
+}  // namespace strand
+
+namespace strand {
+namespace {
+
+// A random matrix with lower bandwidth kl and upper ku (both >= 1), diagonally dominant
+// except in 2×2 blocks [[small, 10], [10, small]] at rows 3k, 3k + 1: the banded LU must
+// interchange rows there (and its U grows to kl + ku above the diagonal).
+SparseMatrix random_band_needing_pivots(int n, int kl, int ku, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  Triplets triplets;
+  for (int j = 0; j < n; ++j)
+    for (int i = std::max(0, j - ku); i <= std::min(n - 1, j + kl); ++i) {
+      const bool swapped_block = std::min(i, j) % 3 == 0 && std::abs(i - j) <= 1 && std::max(i, j) < n;
+      double x = value(rng);
+      if (swapped_block && i != j) x += 10.0 * (std::min(i, j) % 3 == 0 && std::abs(i - j) == 1 ? 1.0 : 0.0);
+      if (i == j && !(i % 3 == 0 && i + 1 < n) && !(i % 3 == 1)) x += 10.0;
+      triplets.emplace_back(i, j, x);
+    }
+  return from_triplets(n, triplets);
+}
+
+TEST(BandedLuSolver, MeasuresTheBandAndPivotsLikeDenseLu) {
+  for (auto [kl, ku] : {std::pair{5, 5}, std::pair{2, 7}, std::pair{6, 1}, std::pair{1, 1}, std::pair{0, 0}}) {
+    SCOPED_TRACE("kl = " + std::to_string(kl) + ", ku = " + std::to_string(ku));
+    const int n = 200;
+    SparseMatrix a = random_band_needing_pivots(n, kl, ku, 5u + kl);
+    if (kl == 0 && ku == 0) a = SparseMatrix(Matrix(Vector::LinSpaced(n, 1.0, 2.0).asDiagonal()).sparseView());
+    a.makeCompressed();
+    const Bandwidth band = bandwidth_of(a);
+    EXPECT_EQ(band.lower, kl);
+    EXPECT_EQ(band.upper, ku);
+    BandedLuSolver banded;
+    banded.analyze(a);
+    ASSERT_TRUE(banded.factorize(a));
+    const Vector b = random_vector(n, 8u);
+    Vector x;
+    banded.solve(b, x);
+    const Vector reference = Matrix(a).partialPivLu().solve(b);
+    EXPECT_LT((x - reference).norm() / reference.norm(), 1e-11);
+    EXPECT_LT(relative_residual(a, x, b), 1e-12);
+  }
+}
+
+// The slewing note's pattern: a chain whose root rotation also couples to the tip (the
+// controller senses the tip): the band would be the whole matrix.
+SparseMatrix chain_pattern(int nodes, bool tip_coupling) {
+  Triplets triplets;
+  for (int e = 0; e + 1 < nodes; ++e)
+    for (int a = 0; a < 6; ++a)
+      for (int b = 0; b < 6; ++b) triplets.emplace_back(3 * e + a, 3 * e + b, 1.0);
+  if (tip_coupling)
+    for (int k = 0; k < 3; ++k) triplets.emplace_back(2, 3 * (nodes - 1) + k, 1.0);
+  return from_triplets(3 * nodes, triplets);
+}
+
+TEST(MakeLinearSolver, AutoPicksBandedForChainsAndKluForWideBands) {
+  EXPECT_EQ(make_linear_solver("auto", chain_pattern(11, false))->name(), "banded");
+  EXPECT_EQ(make_linear_solver("auto", chain_pattern(10000, false))->name(), "banded");
+  EXPECT_EQ(make_linear_solver("auto", chain_pattern(11, true))->name(), "klu");
+  EXPECT_EQ(make_linear_solver("auto", chain_pattern(10000, true))->name(), "klu");
+  EXPECT_EQ(make_linear_solver("klu", chain_pattern(11, false))->name(), "klu");  // named: as asked
 }
 
 }  // namespace
