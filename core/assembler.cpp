@@ -95,10 +95,9 @@ void color_elements(const ElementSet& set, const DofMap& dofs, std::vector<int>&
   for (std::size_t e = 0; e < set.elements.size(); ++e) order[static_cast<std::size_t>(next[color[e]]++)] = static_cast<int>(e);
 }
 
-}  // namespace
-
-Assembler::Assembler(const Model& model, const DofMap& dofs) {
-  pattern_ = build_pattern(dofs.equation_count(), [&](auto&& visit) {
+// Every element's equations with themselves, every controller's acts_on with its senses.
+SparseMatrix coupled_pattern(const Model& model, const DofMap& dofs) {
+  return build_pattern(dofs.equation_count(), [&](auto&& visit) {
     std::vector<int> eqs;
     for (const auto& set : model.element_sets)
       for (std::size_t e = 0; e < set.elements.size(); ++e) {
@@ -112,6 +111,11 @@ Assembler::Assembler(const Model& model, const DofMap& dofs) {
       visit(std::span<const int>(rows), std::span<const int>(cols));
     }
   });
+}
+
+}  // namespace
+
+Assembler::Assembler(const Model& model, const DofMap& dofs) : pattern_(coupled_pattern(model, dofs)) {
 
   for (const auto& set : model.element_sets) {
     const std::size_t n = set.dofs_per_element;
