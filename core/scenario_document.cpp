@@ -87,7 +87,12 @@ void reject_duplicate_keys(const YAML::Node& node, const std::string& file) {
   if (node.IsMap()) {
     std::vector<std::string> seen;
     for (const auto& kv : node) {
-      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
+      // Every reader takes keys as names: a map or a list as a key (YAML's "? ...") is refused here.
+      if (!kv.first.IsScalar())
+        throw Error(file + ":" + std::to_string(kv.first.Mark().line + 1) + ":" + std::to_string(kv.first.Mark().column + 1) +
+                    " a map key must be a plain name (got a " + (kv.first.IsMap() ? "map" : kv.first.IsSequence() ? "list" : "null") +
+                    " as a key)");
+      const std::string key = kv.first.Scalar();
       if (std::find(seen.begin(), seen.end(), key) != seen.end())
         throw Error(file + ":" + std::to_string(kv.first.Mark().line + 1) + ":" + std::to_string(kv.first.Mark().column + 1) +
                     " duplicate key '" + key + "' (each key may appear once in a map)");
