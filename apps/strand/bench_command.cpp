@@ -58,15 +58,6 @@ long long peak_rss_bytes() {
   return static_cast<long long>(usage.ru_maxrss) * 1024;  // kilobytes on Linux
 }
 
-// The thread count the run settings hold: run.threads once the core has it, else the single
-// thread every run had before.
-template <typename Settings>
-int threads_of(const Settings& run) {
-  if constexpr (requires { run.threads; })
-    return static_cast<int>(run.threads);
-  else
-    return 1;
-}
 
 // Free DOFs: all DOFs less the eliminated ones (the equation count System will have).
 int free_dofs(const Model& model) {
@@ -139,7 +130,7 @@ int bench_newton_command(const BenchNewtonOptions& o) {
   long long system_rss = -1;
   double cpu_before_stepping = 0.0;
   if (o.out_dir.empty()) {
-    System system(scenario.model, scenario.run.solver, threads_of(scenario.run));
+    System system(scenario.model, scenario.run.solver, scenario.run.threads);
     solver_used = system.solver().name();
     system_rss = current_rss_bytes();
     setup_seconds = seconds_since(started);
@@ -181,7 +172,7 @@ int bench_newton_command(const BenchNewtonOptions& o) {
   j["solver_used"] = solver_used;
   // ||R|| of the last step's Newton iterations, for the convergence order at this size.
   j["last_step_residuals"] = report.last_residuals;
-  j["threads"] = threads_of(scenario.run);
+  j["threads"] = scenario.run.threads;
   j["hardware_threads"] = std::thread::hardware_concurrency();
   j["overrides"] = o.overrides;
   j["seconds_total"] = total_seconds;
@@ -209,7 +200,7 @@ int bench_newton_command(const BenchNewtonOptions& o) {
     std::cout << j.dump() << "\n";
   } else {
     std::cout << "bench newton: " << o.elements << " elements, " << dofs << " DOFs, " << report.steps << " steps, "
-              << report.newton_iterations << " Newton iterations, " << solver_used << ", " << threads_of(scenario.run)
+              << report.newton_iterations << " Newton iterations, " << solver_used << ", " << scenario.run.threads
               << " thread(s): stepping " << report.stepping_seconds << " s ("
               << j["ns_per_dof_iteration"].get<double>() << " ns per DOF and iteration), total " << total_seconds
               << " s, peak RSS " << peak / (1024.0 * 1024.0) << " MiB (" << j["bytes_per_dof"].get<double>()

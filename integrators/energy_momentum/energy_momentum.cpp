@@ -2,22 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
 
+#include "integrators/common/newton_on_accelerations.hpp"
+
 namespace strand::energy_momentum {
-
-namespace {
-
-std::string history(const std::vector<double>& norms) {
-  std::ostringstream s;
-  s.precision(3);
-  s << std::scientific;
-  for (std::size_t i = 0; i < norms.size(); ++i) s << (i ? ", " : "") << norms[i];
-  return s.str();
-}
-
-}  // namespace
 
 StepReport EnergyMomentumIntegrator::start(System& system, State& state) {
   system.require_conserving_elements("the energy_momentum integrator");
@@ -65,7 +54,7 @@ StepReport EnergyMomentumIntegrator::step(System& system, State& state, double d
   report.residual_norms.push_back(norm);
   for (int i = 0;; ++i) {
     if (!std::isfinite(norm)) {
-      report.message = "the residual became NaN or infinite (history: " + history(report.residual_norms) + ")";
+      report.message = "the residual became NaN or infinite (history: " + alpha_family::residual_history(report.residual_norms) + ")";
       return report;
     }
     const double previous = i > 0 ? report.residual_norms[report.residual_norms.size() - 2] : first;
@@ -74,11 +63,11 @@ StepReport EnergyMomentumIntegrator::step(System& system, State& state, double d
     if (below_ratio || norm <= s_.roundoff_floor * system.force_magnitude()) break;
     if (i == s_.max_iterations) {
       report.message = "Newton did not converge in " + std::to_string(s_.max_iterations) +
-                       " iterations (||R||: " + history(report.residual_norms) + ")";
+                       " iterations (||R||: " + alpha_family::residual_history(report.residual_norms) + ")";
       return report;
     }
     if (!system.factorize()) {
-      report.message = "the effective matrix is singular (||R||: " + history(report.residual_norms) + ")";
+      report.message = "the effective matrix is singular (||R||: " + alpha_family::residual_history(report.residual_norms) + ")";
       return report;
     }
     system.solve(r_, dd_);  // J Δd1 = R

@@ -1,22 +1,14 @@
 #include "integrators/static/static_solver.hpp"
 
 #include <cmath>
-#include <sstream>
+
+#include "integrators/common/newton_on_accelerations.hpp"
 
 namespace strand::static_solver {
 
 namespace {
 
 constexpr MatrixCoefficients kStiffnessOnly{0.0, 0.0, 1.0};  // J = ∂P/∂d − ∂F/∂d
-
-std::string history(const std::vector<double>& norms) {
-  std::ostringstream s;
-  s.precision(3);
-  s << std::scientific;
-  for (std::size_t i = 0; i < norms.size(); ++i) s << (i ? ", " : "") << norms[i];
-  return s.str();
-}
-
 }  // namespace
 
 StepReport StaticIntegrator::start(System& system, State& state) {
@@ -74,7 +66,7 @@ StepReport StaticIntegrator::step(System& system, State& state, double dt) {
   bool negligible_update = false;
   for (;;) {
     if (!std::isfinite(norm)) {
-      report.message = "the residual became NaN or infinite (||R||: " + history(report.residual_norms) + ")";
+      report.message = "the residual became NaN or infinite (||R||: " + alpha_family::residual_history(report.residual_norms) + ")";
       return report;
     }
     // ||R(i)|| <= tol·||R(0)|| after at least one update (or R(0) = 0), R at round-off
@@ -83,11 +75,11 @@ StepReport StaticIntegrator::step(System& system, State& state, double dt) {
     if (below_ratio || norm <= s_.roundoff_floor * system.force_magnitude() || negligible_update) break;
     if (report.iterations == s_.max_iterations) {
       report.message = "Newton did not converge in " + std::to_string(s_.max_iterations) +
-                       " iterations (||R||: " + history(report.residual_norms) + ")";
+                       " iterations (||R||: " + alpha_family::residual_history(report.residual_norms) + ")";
       return report;
     }
     if (!system.factorize()) {
-      report.message = "the tangent stiffness is singular (||R||: " + history(report.residual_norms) + ")";
+      report.message = "the tangent stiffness is singular (||R||: " + alpha_family::residual_history(report.residual_norms) + ")";
       return report;
     }
     system.solve(r_, dd_);  // J Δd = R
