@@ -1,5 +1,7 @@
 #include "core/geometry/centerline_file.hpp"
 
+#include "core/geometry/child_process.hpp"
+
 #include <assimp/BaseImporter.h>
 #include <assimp/IOSystem.hpp>
 #include <assimp/Importer.hpp>
@@ -9,6 +11,8 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cstdint>
+#include <cstring>
 #include <exception>
 #include <limits>
 #include <map>
@@ -69,8 +73,12 @@ void check_indices(const aiMesh& mesh, const aiFace& face, const std::string& gr
                                std::to_string(face.mIndices[k]) + " of " + std::to_string(mesh.mNumVertices));
 }
 
+// More primitives than a set may have elements (polyline_mesh.cpp): refused before they are
+// copied, which also bounds what the reader's child process sends back.
+constexpr std::size_t kMaxPrimitives = 10'000'000;
+
 void collect(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& parent,
-             std::vector<std::pair<std::string, RawGroup>>& groups) {
+             std::vector<std::pair<std::string, RawGroup>>& groups, std::size_t& primitives) {
   const Eigen::Matrix4d transform = parent * to_eigen(node.mTransformation);
   for (unsigned i = 0; i < node.mNumMeshes; ++i) {
     if (node.mMeshes[i] >= scene.mNumMeshes)
@@ -81,6 +89,10 @@ void collect(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& pa
     auto it = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == name; });
     if (it == groups.end()) it = groups.insert(groups.end(), {name, RawGroup{}});
     RawGroup& group = it->second;
+    if (mesh.mNumFaces > 0 && !mesh.mFaces) throw std::runtime_error("group '" + name + "' has faces but no face list");
+    primitives += mesh.mNumFaces;
+    if (primitives > kMaxPrimitives)
+      throw std::runtime_error("more than " + std::to_string(kMaxPrimitives) + " primitives");
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
       check_indices(mesh, face, name);
@@ -94,7 +106,7 @@ void collect(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& pa
       }
     }
   }
-  for (unsigned c = 0; c < node.mNumChildren; ++c) collect(scene, *node.mChildren[c], transform, groups);
+  for (unsigned c = 0; c < node.mNumChildren; ++c) collect(scene, *node.mChildren[c], transform, groups, primitives);
 }
 
 // Coordinates beyond single precision (1e39) are read as infinite, and a transform can make
@@ -218,6 +230,116 @@ std::string read_error(const Assimp::BaseImporter& reader) {
   return reader.GetErrorText();
 }
 
+// Everything that touches assimp's data, run in the child process: the scene assimp returns
+// for a hostile file can be inconsistent (a face listing more indices than it holds), and
+// reading it must not take strand down. Errors are "FILE: ...".
+std::vector<std::pair<std::string, RawGroup>> read_raw_groups(const std::filesystem::path& file) {
+  Assimp::Importer importer;
+  Assimp::BaseImporter& reader = reader_for(importer, file);
+  // The reader alone, with no post-processing: triangulation or vertex joining would drop or
+  // merge line primitives.
+  const std::unique_ptr<aiScene> owned(reader.ReadFile(&importer, file.string(), importer.GetIOHandler()));
+  const aiScene* scene = owned.get();
+  if (!scene || !scene->mRootNode)
+    throw std::runtime_error(file.string() + ": cannot read the geometry file: " + read_error(reader));
+  std::vector<std::pair<std::string, RawGroup>> raw;
+  try {
+    std::size_t primitives = 0;
+    collect(*scene, *scene->mRootNode, Eigen::Matrix4d::Identity(), raw, primitives);
+    for (const auto& [name, g] : raw) check_finite(name, g);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(file.string() + ": " + e.what());
+  }
+  return raw;
+}
+
+// The groups as bytes across the pipe: counts as uint64, coordinates as doubles, in this
+// machine's byte order (both ends are the same program).
+class Bytes {
+ public:
+  void put(std::uint64_t n) { append(&n, sizeof n); }
+  void put(const Eigen::Vector3d& p) { append(p.data(), 3 * sizeof(double)); }
+  void put(const std::string& s) {
+    put(static_cast<std::uint64_t>(s.size()));
+    out_ += s;
+  }
+  std::string take() { return std::move(out_); }
+
+ private:
+  void append(const void* p, std::size_t n) { out_.append(static_cast<const char*>(p), n); }
+  std::string out_;
+};
+
+class Reader {
+ public:
+  explicit Reader(const std::string& in) : in_(in) {}
+  std::uint64_t count() {
+    std::uint64_t n = 0;
+    take(&n, sizeof n);
+    return n;
+  }
+  Eigen::Vector3d point() {
+    Eigen::Vector3d p;
+    take(p.data(), 3 * sizeof(double));
+    return p;
+  }
+  std::string text() {
+    const std::uint64_t n = count();
+    if (n > in_.size() - at_) throw std::runtime_error("the geometry reader's answer is cut short");
+    std::string s = in_.substr(at_, n);
+    at_ += n;
+    return s;
+  }
+  bool done() const { return at_ == in_.size(); }
+
+ private:
+  void take(void* p, std::size_t n) {
+    if (n > in_.size() - at_) throw std::runtime_error("the geometry reader's answer is cut short");
+    std::memcpy(p, in_.data() + at_, n);
+    at_ += n;
+  }
+  const std::string& in_;
+  std::size_t at_ = 0;
+};
+
+std::string encode(const std::vector<std::pair<std::string, RawGroup>>& groups) {
+  Bytes out;
+  out.put(groups.size());
+  for (const auto& [name, g] : groups) {
+    out.put(name);
+    out.put(g.segments.size());
+    for (const auto& [a, b] : g.segments) {
+      out.put(a);
+      out.put(b);
+    }
+    out.put(g.points.size());
+    for (const auto& p : g.points) out.put(p);
+    out.put(static_cast<std::uint64_t>(g.surfaces));
+  }
+  return out.take();
+}
+
+std::vector<std::pair<std::string, RawGroup>> decode(const std::string& bytes) {
+  Reader in(bytes);
+  std::vector<std::pair<std::string, RawGroup>> groups;
+  const std::uint64_t group_count = in.count();
+  for (std::uint64_t i = 0; i < group_count; ++i) {
+    std::pair<std::string, RawGroup> g;
+    g.first = in.text();
+    const std::uint64_t segments = in.count();
+    for (std::uint64_t s = 0; s < segments; ++s) {
+      const Eigen::Vector3d a = in.point();
+      g.second.segments.emplace_back(a, in.point());
+    }
+    const std::uint64_t points = in.count();
+    for (std::uint64_t p = 0; p < points; ++p) g.second.points.push_back(in.point());
+    g.second.surfaces = static_cast<int>(in.count());
+    groups.push_back(std::move(g));
+  }
+  if (!in.done()) throw std::runtime_error("the geometry reader's answer has bytes left over");
+  return groups;
+}
+
 }  // namespace
 
 const LineGroup* CenterlineFile::find(const std::string& group) const {
@@ -232,23 +354,19 @@ std::vector<std::string> CenterlineFile::group_names() const {
   return names;
 }
 
-CenterlineFile read_centerline_file(const std::filesystem::path& file) {
-  Assimp::Importer importer;
-  Assimp::BaseImporter& reader = reader_for(importer, file);
-  if (!importer.GetIOHandler()->Exists(file.string().c_str()))
-    throw std::runtime_error(file.string() + ": cannot read the geometry file: Unable to open file");
-  // The reader alone, with no post-processing: triangulation or vertex joining would drop or
-  // merge line primitives.
-  const std::unique_ptr<aiScene> owned(reader.ReadFile(&importer, file.string(), importer.GetIOHandler()));
-  const aiScene* scene = owned.get();
-  if (!scene || !scene->mRootNode)
-    throw std::runtime_error(file.string() + ": cannot read the geometry file: " + read_error(reader));
+CenterlineFile read_centerline_file(const std::filesystem::path& file, const ChildLimits& limits) {
+  {
+    Assimp::Importer importer;
+    reader_for(importer, file);  // an unknown extension is refused here, without a child
+    if (!importer.GetIOHandler()->Exists(file.string().c_str()))
+      throw std::runtime_error(file.string() + ": cannot read the geometry file: Unable to open file");
+  }
   std::vector<std::pair<std::string, RawGroup>> raw;
   try {
-    collect(*scene, *scene->mRootNode, Eigen::Matrix4d::Identity(), raw);
-    for (const auto& [name, g] : raw) check_finite(name, g);
-  } catch (const std::runtime_error& e) {
-    throw std::runtime_error(file.string() + ": " + e.what());
+    raw = decode(run_in_child([&] { return encode(read_raw_groups(file)); }, limits));
+  } catch (const ChildFailure& e) {
+    throw std::runtime_error(file.string() + ": cannot read the geometry file: assimp's reader " + e.what() +
+                             " (a malformed file; see docs/security.md)");
   }
 
   CenterlineFile out;

@@ -4,6 +4,8 @@
 // appears here: the reader is the only code that includes assimp.
 #include <Eigen/Core>
 
+#include "core/geometry/child_process.hpp"
+
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -43,6 +45,9 @@ struct CenterlineFile {
 /// (assimp reads single precision; each coordinate is taken back to the shortest decimal
 /// that gives the same float, so 0.1 in the file is 0.1). Throws std::runtime_error
 /// "FILE: ..." when the file cannot be read (assimp's message) or holds no line primitive.
-CenterlineFile read_centerline_file(const std::filesystem::path& file);
+/// assimp reads the file in a child process within `limits`: a reader that crashes, hangs
+/// or runs out of memory on a malformed file is that error too ("assimp's reader stopped by
+/// signal SIGSEGV ..."), never a crash of the caller.
+CenterlineFile read_centerline_file(const std::filesystem::path& file, const ChildLimits& limits = {});
 
 }  // namespace strand::geometry

@@ -4,8 +4,11 @@
 // the input bytes are written to, so assimp picks its reader by the extension as it does for
 // a scenario's file. Bad input must end in the reader's std::runtime_error or the mesher's
 // std::invalid_argument, never in a crash, a hang, an abort or an unbounded allocation.
-// assimp is the system library, not instrumented: libFuzzer's coverage guidance and ASan's
-// checks reach our code and assimp's calls into libc, not assimp's own loads and stores.
+// assimp reads in a child process (core/geometry/child_process.hpp): its crashes, hangs and
+// huge allocations on hostile files are read errors in this process, and what the fuzzer
+// checks is that they stay so. Coverage guidance comes from the parent's code (decoding the
+// child's answer, welding, chaining, meshing); the child's counters die with it, and assimp,
+// the system library, is not instrumented anyway.
 // Run: scripts/fuzz (bounded time, from tests/fuzz/corpus/geometry-<extension>).
 #include <unistd.h>
 
@@ -64,7 +67,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const InputFile input;
   input.write(data, size);
   try {
-    const strand::geometry::CenterlineFile file = strand::geometry::read_centerline_file(input.path);
+    // A reader taking 5 s is a hang (libFuzzer's -timeout is 10 s); 1 GiB is far more than
+    // an input of 8 KiB can honestly need.
+    const strand::geometry::ChildLimits limits{5.0, std::size_t{1} << 30};
+    const strand::geometry::CenterlineFile file = strand::geometry::read_centerline_file(input.path, limits);
     for (const auto& group : file.groups) mesh_group(file, group);
   } catch (const std::runtime_error&) {
     // The expected outcome for bad input: "FILE: cannot read ..." or "FILE: no line primitives".

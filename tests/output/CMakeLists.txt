@@ -3,7 +3,7 @@
 find_package(tinyxml2 REQUIRED)  # reads the .vtu and .pvd files back
 strand_add_test(test_output
   SOURCES test_vtk_output.cpp test_geometry_import.cpp test_geometry_export.cpp test_progress.cpp
-          test_scenario_format_doc.cpp test_plot.cpp
+          test_scenario_format_doc.cpp test_plot.cpp test_child_process.cpp
   LIBRARIES strand_svq_beam2d tinyxml2::tinyxml2 assimp::assimp)
 add_dependencies(test_output strand)
 

@@ -225,26 +225,47 @@ TEST_F(GeometryImport, LineGeometryAndConnectivityAreExclusive) {
   EXPECT_CONTAINS(e, "model.element_sets[0]: give exactly one of 'line', 'geometry' and 'connectivity'");
 }
 
-// Files the glTF fuzzer found on which assimp asks for tens of gigabytes
-// (docs/security.md). Under a 2 GB address-space limit the request fails, and strand says
-// so with exit code 2. Not under AddressSanitizer: it needs terabytes of address space, and
-// there a failed allocation aborts instead of throwing std::bad_alloc.
-TEST_F(GeometryImport, AssimpsHugeAllocationsAreAReadErrorUnderAMemoryLimit) {
-#if defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "AddressSanitizer: no address-space limit possible, and a failed allocation aborts";
-#endif
-  int files = 0;
-  for (const auto& e : fs::directory_iterator(fs::path(STRAND_SOURCE_DIR) / "tests" / "fuzz" / "assimp-oom")) {
-    ++files;
-    const std::string gltf = e.path().string();
-    test::write_text(dir_ / "s.yaml", scenario("    - {name: b, " + std::string(kBeam) + ", geometry: {file: " + gltf +
-                                               ", element_size: 1}}\n"));
-    const test::CommandResult r =
-        test::run_shell("ulimit -v 2000000 && " + std::string(STRAND_EXECUTABLE) + " validate " + (dir_ / "s.yaml").string());
-    EXPECT_EQ(r.code, 2) << gltf << ": " << r.output;
-    EXPECT_CONTAINS(r.output, gltf + ": cannot read the geometry file: std::bad_alloc");
+// Files the glTF fuzzer found on which assimp asks for tens of gigabytes, and files on which
+// its glTF reader crashes (docs/security.md). assimp reads in a child process with a memory
+// budget: both are "cannot read the geometry file" with exit code 2, never strand's crash.
+class HostileGeometry : public GeometryImport {
+ protected:
+  // strand validate on a scenario whose set reads `file`: the exit code and the output.
+  test::CommandResult validate(const std::string& file) {
+    test::write_text(dir_ / "s.yaml",
+                     scenario("    - {name: b, " + std::string(kBeam) + ", geometry: {file: " + file + ", element_size: 1}}\n"));
+    return test::run_shell(std::string(STRAND_EXECUTABLE) + " validate " + (dir_ / "s.yaml").string());
   }
-  EXPECT_GE(files, 1);
+  static std::vector<std::string> inputs(const std::string& folder) {
+    std::vector<std::string> files;
+    for (const auto& e : fs::directory_iterator(fs::path(STRAND_SOURCE_DIR) / "tests" / "fuzz" / folder))
+      files.push_back(e.path().string());
+    return files;
+  }
+};
+
+TEST_F(HostileGeometry, AssimpsHugeAllocationsAreAReadError) {
+  const auto files = inputs("assimp-oom");
+  EXPECT_GE(files.size(), 1u);
+  for (const std::string& gltf : files) {
+    const test::CommandResult r = validate(gltf);
+    EXPECT_EQ(r.code, 2) << gltf << ": " << r.output;
+    // std::bad_alloc beyond the budget; below it, assimp finds the file shorter than it says
+    // ("GLTF: Could not read the file contents"); under AddressSanitizer a failed allocation
+    // ends the child ("assimp's reader stopped with exit code 1").
+    EXPECT_CONTAINS(r.output, gltf + ": cannot read the geometry file: ");
+  }
+}
+
+TEST_F(HostileGeometry, AssimpsCrashesAreAReadError) {
+  const auto files = inputs("assimp-crash");
+  EXPECT_GE(files.size(), 1u);
+  for (const std::string& gltf : files) {
+    const test::CommandResult r = validate(gltf);
+    EXPECT_EQ(r.code, 2) << gltf << ": " << r.output;
+    EXPECT_CONTAINS(r.output, gltf + ": cannot read the geometry file: assimp's reader stopped");
+    EXPECT_CONTAINS(r.output, "(a malformed file; see docs/security.md)");
+  }
 }
 
 }  // namespace
