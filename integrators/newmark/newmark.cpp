@@ -1,11 +1,14 @@
 #include "integrators/newmark/newmark.hpp"
 
+#include "integrators/common/saved_vectors.hpp"
+
 namespace strand::newmark {
 
 StepReport NewmarkIntegrator::start(System& system, State& state) {
   StepReport report;
   const int n = system.size();
-  for (Vector* w : {&d_, &v_, &a_, &f_, &r_, &da_}) w->setZero(n);
+  for (Vector* w : {&d_, &v_, &a_, &f_, &r_, &da_, &a_before_}) w->setZero(n);
+  has_before_ = false;
   // Consistent initial acceleration: M a0 = F(0, d0, v0) − P(d0, v0).
   system.evaluate(state.t, state.d, state.v, f_);
   if (!f_.allFinite()) {
@@ -34,10 +37,17 @@ StepReport NewmarkIntegrator::step(System& system, State& state, double dt) {
   const double gdt = s_.gamma * dt;
   const MatrixCoefficients coefficients{1.0, gdt, bdt2};  // Eq. 17: M − γΔt ∂F/∂v + βΔt² (∂P/∂d − ∂F/∂d)
 
-  // Predictors, Eqs. 15–16, with a(0) = 0.
+  // Predictors, Eqs. 15–16 (there with a(0) = 0): d(0) = d_n + Δt v_n + Δt²[(1/2 − β) a_n + β a(0)],
+  // v(0) = v_n + Δt[(1 − γ) a_n + γ a(0)].
   d_ = state.d + dt * state.v + (0.5 * dt * dt * (1.0 - 2.0 * s_.beta)) * state.a;
   v_ = state.v + (dt * (1.0 - s_.gamma)) * state.a;
-  a_.setZero();
+  if (s_.predictor == Predictor::zero) {
+    a_.setZero();
+  } else {
+    a_ = s_.predictor == Predictor::two_step && has_before_ ? a_before_ : state.a;
+    d_ += bdt2 * a_;
+    v_ += gdt * a_;
+  }
 
   StepReport report = alpha_family::solve_newton(
       system, s_.newton, r_, da_, [&] { return residual(system, t1, &coefficients); },
@@ -50,8 +60,20 @@ StepReport NewmarkIntegrator::step(System& system, State& state, double dt) {
   state.t = t1;
   state.d = d_;
   state.v = v_;
+  a_before_ = state.a;
+  has_before_ = true;
   state.a = a_;
   return report;
+}
+
+std::vector<double> NewmarkIntegrator::save_state() const {
+  return SavedVectors().scalar(has_before_ ? 1.0 : 0.0).vector(a_before_).values;
+}
+
+void NewmarkIntegrator::restore_state(std::span<const double> state) {
+  SavedVectorsReader in("newmark", state, 1 + static_cast<std::size_t>(a_.size()));
+  has_before_ = in.scalar() != 0.0;
+  in.vector(a_before_, a_.size());
 }
 
 }  // namespace strand::newmark

@@ -123,6 +123,10 @@ TEST(Restart, NewmarkClosedLoopSlewingWithFuelAndVtkFrames) {
   expect_restart_matches(args, 10, "closed_loop", middle);
 }
 
+TEST(Restart, NewmarkTwoStepPredictorKeepsTheAccelerationBeforeTheLast) {
+  expect_restart_matches(kClosedLoop + " --set integrator.predictor=two_step --set run.t_end=15", 9, "two_step", middle);
+}
+
 TEST(Restart, VtkSeriesContinuesAsUninterrupted) {
   const std::string args = kClosedLoop + " --set run.t_end=9 --set 'output.vtk={every: 4}'";
   const fs::path full = fresh_dir("vtk");

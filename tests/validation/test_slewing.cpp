@@ -238,8 +238,10 @@ class WithoutTangent final : public Controller {
 };
 
 TEST(SlewingClosedLoop, NewtonConvergesQuadraticallyWithTheControllerTangent) {
-  // Plain Newton (no line search) with the note's tolerance, through the maneuver.
-  Scenario exact = load(kClosedLoop, {"integrator.line_search=false"});
+  // Plain Newton (no line search) with the note's tolerance and predictor a(0) = 0, through
+  // the maneuver: from the two-step predictor's closer start, fewer iterations are left in
+  // the asymptotic range to estimate an order from.
+  Scenario exact = load(kClosedLoop, {"integrator.line_search=false", "integrator.predictor=zero"});
   const auto histories = residual_histories(exact, 17);  // through T = 5
   ASSERT_EQ(histories.size(), 17u);
   std::size_t iterations = 0;
@@ -249,7 +251,8 @@ TEST(SlewingClosedLoop, NewtonConvergesQuadraticallyWithTheControllerTangent) {
   EXPECT_GT(orders[orders.size() / 2], 1.8) << "median observed order";
 
   // Control: the same steps without ∂M/∂d and ∂M/∂v in the Newton matrix converge linearly.
-  Scenario crippled = load(kClosedLoop, {"integrator.line_search=false", "integrator.max_iterations=200"});
+  Scenario crippled =
+      load(kClosedLoop, {"integrator.line_search=false", "integrator.predictor=zero", "integrator.max_iterations=200"});
   auto& f = crippled.model.forces[0];
   f.controller = PluginPtr<Controller>(std::make_unique<WithoutTangent>(std::move(f.controller)), nullptr);
   const auto slow = residual_histories(crippled, 17);
@@ -262,6 +265,36 @@ TEST(SlewingClosedLoop, NewtonConvergesQuadraticallyWithTheControllerTangent) {
   if (!slow_orders.empty()) {
     EXPECT_LT(slow_orders[slow_orders.size() / 2], 1.3);
   }
+}
+
+// After the maneuver the modes far above 1/Δt ring on undamped under the trapezoidal rule,
+// their accelerations flipping sign every step. The two-step predictor a(0) = a_{n−1} starts
+// Newton on that flip: the same run (to the Newton tolerance) in under half the iterations
+// of the note's a(0) = 0, and without line-search cuts.
+TEST(SlewingClosedLoop, TwoStepPredictorGivesTheSameRunInUnderHalfTheIterations) {
+  const std::vector<std::string> fig6 = {"controllers.slew.alpha2=0", "run.t_end=60"};
+  auto with = [&](const std::string& predictor) {
+    std::vector<std::string> o = fig6;
+    o.push_back("integrator.predictor=" + predictor);
+    return run(kClosedLoop, o);
+  };
+  const History zero = with("zero"), constant = with("constant"), two_step = with("two_step");
+  for (const History* h : {&constant, &two_step}) {
+    ASSERT_EQ(h->rows.size(), zero.rows.size());
+    for (const char* name : {"theta", "u", "v", "M", "fuel"}) {
+      const auto a = zero.column(name), b = h->column(name);
+      double scale = 0.0, diff = 0.0;
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        scale = std::max(scale, std::abs(a[i]));
+        diff = std::max(diff, std::abs(a[i] - b[i]));
+      }
+      EXPECT_LT(diff, 1e-6 * scale) << name << ": the predictors' runs differ by " << diff << " of " << scale;
+    }
+  }
+  EXPECT_LT(2 * two_step.report.newton_iterations, zero.report.newton_iterations)
+      << two_step.report.newton_iterations << " vs " << zero.report.newton_iterations;
+  EXPECT_EQ(two_step.report.line_search_cuts, 0);
+  EXPECT_GT(zero.report.line_search_cuts, 100);
 }
 
 }  // namespace

@@ -33,6 +33,10 @@ integrator:
   beta: 0.25
   gamma: 0.5
   tolerance: 1.0e-8
+  # Newton starts each step from a(0) = a_(n-1) instead of the note's a(0) = 0: the same
+  # steps to the tolerance, in half the iterations once the unresolved modes ring after the
+  # maneuver (docs/architecture.md, "Predictors"). predictor: zero is the note's Eqs. 15-16.
+  predictor: two_step
 run:
   t_end: 30
   dt: 0.3
