@@ -40,9 +40,9 @@ std::vector<std::string> split(const std::string& text, char separator) {
   return parts;
 }
 
-/// Thrown from the probe sink to stop a run whose |v| left every physical bound.
+/// Thrown from the probe sink to stop a run whose |v| left a bound; `reason` says which.
 struct BlowUp {
-  double t, abs_v;
+  std::string reason;
 };
 
 /// The diagonal of the box around the reference nodes (the beam's length L).
@@ -62,6 +62,13 @@ std::optional<std::size_t> probe_named(const Scenario& scenario, const std::stri
   return std::nullopt;
 }
 
+std::string format_number(double x) {
+  std::ostringstream o;
+  o.precision(6);
+  o << x;
+  return o.str();
+}
+
 /// Records what the sweep reads from a run: |v| and the fuel at every step. After T, the
 /// interval (T, t_end] is halved: the ratio of the largest |v| in the late half to that in
 /// the early half says whether the vibration left after the maneuver grows (> 1) or decays.
@@ -70,7 +77,9 @@ struct RunTracker {
   double after = std::numeric_limits<double>::infinity();
   double halfway = std::numeric_limits<double>::infinity();
   double blowup = std::numeric_limits<double>::infinity();
+  double growth_bound = 0.0;  // × max |v| up to `after`, for t > after (0: off)
   double max_abs_v = 0.0, fuel = 0.0, t = 0.0;
+  double max_before = 0.0;  // max |v| for t <= after
   std::optional<double> early, late;  // max |v| in (T, halfway] and (halfway, t_end]
 
   void observe(const std::vector<double>& row) {
@@ -78,20 +87,22 @@ struct RunTracker {
     if (fuel_column) fuel = row[*fuel_column];
     if (!v_column) return;
     const double abs_v = std::abs(row[*v_column]);
-    if (!(abs_v <= blowup)) throw BlowUp{t, abs_v};  // NaN too
+    if (!(abs_v <= blowup))  // NaN too
+      throw BlowUp{"|v| = " + format_number(abs_v) + " passed the blow-up bound " + format_number(blowup) +
+                   " at t = " + format_number(t)};
     max_abs_v = std::max(max_abs_v, abs_v);
-    if (t <= after) return;
+    if (t <= after) {
+      max_before = max_abs_v;
+      return;
+    }
+    if (growth_bound > 0.0 && max_before > 0.0 && abs_v > growth_bound * max_before)
+      throw BlowUp{"|v| = " + format_number(abs_v) + " passed " + format_number(growth_bound) +
+                   " x the largest |v| up to T = " + format_number(after) + " (" + format_number(max_before) +
+                   ") at t = " + format_number(t) + ": the vibration after the maneuver grows"};
     std::optional<double>& half = t <= halfway ? early : late;
     half = std::max(half.value_or(0.0), abs_v);
   }
 };
-
-std::string format_number(double x) {
-  std::ostringstream o;
-  o.precision(6);
-  o << x;
-  return o.str();
-}
 
 /// Keeps only the probes the sweep reads (v, fuel), recorded at every step, and no checks:
 /// output settings, not numerics.
@@ -117,6 +128,7 @@ void simulate(const SweepDefinition& definition, Scenario& scenario, System& sys
   else if (const auto end = find_maneuver_end(scenario.doc)) tracker.after = end->time;
   tracker.halfway = 0.5 * (tracker.after + scenario.run.t_end);
   tracker.blowup = definition.blowup ? *definition.blowup : 1.5 * model_extent(scenario.model);
+  tracker.growth_bound = definition.growth_bound;
 
   int steps = 0, iterations = 0, cuts = 0;  // so far, for a run stopped by BlowUp
   const StepObserver count = [&](const RunReport& partial, const State&) {
@@ -136,8 +148,7 @@ void simulate(const SweepDefinition& definition, Scenario& scenario, System& sys
     }
   } catch (const BlowUp& b) {
     r.failed = true;
-    r.reason = "|v| = " + format_number(b.abs_v) + " passed the blow-up bound " + format_number(tracker.blowup) +
-               " at t = " + format_number(b.t);
+    r.reason = b.reason;
   }
   r.steps = steps;
   r.newton_iterations = iterations;
@@ -247,6 +258,7 @@ nlohmann::json SweepDefinition::to_json() const {
           {"mode", stability_only ? "stability" : "simulation"},
           {"after", after ? nlohmann::json(*after) : nlohmann::json(nullptr)},
           {"blowup", blowup ? nlohmann::json(*blowup) : nlohmann::json(nullptr)},
+          {"growth_bound", growth_bound},
           {"cutoff", cutoff}};
 }
 

@@ -47,6 +47,10 @@ struct SweepDefinition {
   bool stability_only = false;         ///< no time simulation: the stability analysis alone
   std::optional<double> after;         ///< max |v| after this time (default: the maneuver's T)
   std::optional<double> blowup;        ///< stop a run when |v| exceeds this (default: see below)
+  /// After `after`, stop a run whose |v| exceeds this times its largest |v| up to `after`
+  /// (the maneuver's own deflection): a vibration left by the maneuver that outgrows the
+  /// maneuver grows. 0: off.
+  double growth_bound = 1.5;
   std::string cutoff;                  ///< frequency cut-off text (parse_frequency_cutoff)
 
   int point_count() const;

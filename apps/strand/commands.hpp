@@ -80,6 +80,7 @@ struct SweepCommandOptions {
   bool resume = false, force = false, mpi = false, quiet = false;
   std::optional<double> after;    ///< max |v| after this time (default: the maneuver's T)
   std::optional<double> blowup;   ///< |v| bound that stops a run (default: 1.5 × the model's size)
+  double growth_bound = 1.5;      ///< after T, |v| bound as a multiple of the largest |v| up to T (0: off)
   std::string cutoff;             ///< as for strand stability
 };
 

@@ -96,6 +96,10 @@ int main(int argc, char** argv) {
   sweep->add_option("--blowup", sweep_options.blowup,
                     "stop a run (a failed point) when |v| exceeds this (default: 1.5 x the model's size)")
       ->check(CLI::PositiveNumber);
+  sweep->add_option("--growth-bound", sweep_options.growth_bound,
+                    "after T, stop a run (a failed point) when |v| exceeds this x its largest |v| up to T (0: off)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   sweep->add_option("--cutoff", sweep_options.cutoff,
                     "stability verdict also for |lambda| <= OMEGA alone: a number, 'nyquist' (pi/dt) or 'none'");
   sweep->add_flag("--quiet", sweep_options.quiet, "print nothing but errors (no progress line)");

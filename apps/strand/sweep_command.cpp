@@ -140,6 +140,7 @@ SweepDefinition make_definition(const SweepCommandOptions& o) {
   d.stability_only = o.stability;
   d.after = o.after;
   d.blowup = o.blowup;
+  d.growth_bound = o.growth_bound;
   d.cutoff = o.cutoff;
   return d;
 }

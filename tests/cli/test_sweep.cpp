@@ -134,7 +134,7 @@ TEST(Sweep, AFailingPointIsARowNotAnAbort) {
   const auto dir = fresh_dir("failing");
   const Result r = strand_cmd("sweep " + kClosedLoop +
                               " --set run.t_end=30 --grid run.dt=0.3:-0.3:2 --grid controllers.slew.beta_c=0:1:2"
-                              " --blowup 8 --quiet --jobs 2 --out " + dir.string());
+                              " --blowup 8 --growth-bound 0 --quiet --jobs 2 --out " + dir.string());
   ASSERT_EQ(r.code, 0) << r.output;
   const auto lines = lines_of(test::read_file((dir / "sweep.csv").string()));
   ASSERT_EQ(lines.size(), 5u);
@@ -145,6 +145,40 @@ TEST(Sweep, AFailingPointIsARowNotAnAbort) {
   EXPECT_NE(lines[3].find("run.dt"), std::string::npos) << lines[3];
   EXPECT_EQ(json_file(dir / "sweep.json")["failed"], 3);
   std::filesystem::remove_all(dir);
+}
+
+// After the maneuver, a run whose |v| outgrows 1.5 × the maneuver's own largest |v| is stopped
+// as growing (the default); the stable point's vibration only decays, so it stays below.
+TEST(Sweep, ARunOutgrowingTheManeuverIsStoppedAsGrowing) {
+  const auto dir = fresh_dir("growth");
+  const std::string args = "sweep " + kClosedLoop +
+                           " --set controllers.slew.alpha2=0 --set run.t_end=60 --grid controllers.slew.beta_c=0.3:0.8:2"
+                           " --quiet --jobs 2 --out ";
+  ASSERT_EQ(strand_cmd(args + dir.string()).code, 0);
+  const auto lines = lines_of(test::read_file((dir / "sweep.csv").string()));
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[1].substr(0, 9), "0,0.3,ok,") << lines[1];
+  EXPECT_EQ(lines[2].substr(0, 13), "1,0.8,failed,") << lines[2];
+  EXPECT_NE(lines[2].find(" x the largest |v| up to T = 5 ("), std::string::npos) << lines[2];
+  EXPECT_NE(lines[2].find("the vibration after the maneuver grows"), std::string::npos) << lines[2];
+  EXPECT_EQ(json_file(dir / "sweep.json")["definition"]["growth_bound"], 1.5);
+
+  // The bound is 1.5 × that |v|: the stopping |v| and the one up to T in the reason agree.
+  const std::string& row = lines[2];
+  const auto number_after = [&](const std::string& key) { return std::stod(row.substr(row.find(key) + key.size())); };
+  const double stopped = number_after("|v| = "), before = number_after("up to T = 5 (");
+  EXPECT_GT(stopped, 1.5 * before);
+  EXPECT_GT(before, 1.0);
+
+  // --growth-bound 0: only the blow-up bound (1.5 L = 15) stops the run, later.
+  const auto off = fresh_dir("growth_off");
+  ASSERT_EQ(strand_cmd(args + off.string() + " --growth-bound 0").code, 0);
+  const auto off_lines = lines_of(test::read_file((off / "sweep.csv").string()));
+  ASSERT_EQ(off_lines.size(), 3u);
+  EXPECT_EQ(off_lines[1], lines[1]);
+  EXPECT_NE(off_lines[2].find("passed the blow-up bound 15"), std::string::npos) << off_lines[2];
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(off);
 }
 
 TEST(Sweep, InterruptKeepsTheFinishedRows) {
