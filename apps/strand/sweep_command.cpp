@@ -1,5 +1,6 @@
 // strand sweep: a scenario at every point of a grid of --set values, on threads (or MPI
 // processes), into DIR/sweep.csv.
+#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -188,8 +189,23 @@ int report_sweep(const SweepCommandOptions& options, const SweepOutput& output, 
   return kOk;
 }
 
+namespace {
+
+// Every point allocates and frees its scenario, system and eigenproblem. glibc would give the
+// freed memory back to the kernel after each (brk, madvise), and each time the kernel
+// flushes the TLB of every core running one of the sweep's threads: 5 % of a 2-thread
+// Fig. 5 map's time, and 45 % more CPU time than 1 thread (perf, 2026-12-12). A sweep keeps
+// what it freed instead, for the next point: at most a point's own peak per thread.
+void keep_freed_memory() {
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // the largest glibc accepts; larger blocks are mapped alone
+}
+
+}  // namespace
+
 int sweep_command(const SweepCommandOptions& options) {
   if (options.grid.empty()) throw Error("strand sweep: give at least one --grid KEY=START:STOP:COUNT");
+  keep_freed_memory();
   Registry registry;  // declared first: outlives every object its plugins made
   const SweepDefinition definition = make_definition(options);
   load_default_plugins(registry);
