@@ -20,8 +20,6 @@ template <int NumNodes>
 using LocalVector = Eigen::Matrix<double, kDofsPerNode * NumNodes, 1>;
 template <int NumNodes>
 using LocalMatrix = Eigen::Matrix<double, kDofsPerNode * NumNodes, kDofsPerNode * NumNodes>;
-template <int NumNodes>
-using StrainMatrix = Eigen::Matrix<double, 3, kDofsPerNode * NumNodes>;  // B
 
 /// The interpolation at one Gauss point.
 template <int NumNodes>
@@ -92,64 +90,81 @@ Kinematics kinematics_at(const GaussPoint<NumNodes>& point, const StraightRefere
   return kin;
 }
 
-/// B with δ(Γ1, Γ2, κ) = B δd, from δa1 = a2 δβ, δa2 = −a1 δβ, δβ = Σ N_a δθ_a:
+/// B, with δ(Γ1, Γ2, κ) = B δd, from δa1 = a2 δβ, δa2 = −a1 δβ, δβ = Σ N_a δθ_a:
 ///   δΓ1 = a1·δφ' + Γ2 δβ,   δΓ2 = a2·δφ' − (1 + Γ1) δβ,   δκ = δθ'.
 /// Columns of node a:  [ N_a' a1ᵀ    N_a Γ2        ]
 ///                     [ N_a' a2ᵀ   −N_a (1 + Γ1)  ]
 ///                     [ 0   0       N_a'          ]
-template <int NumNodes>
-StrainMatrix<NumNodes> strain_matrix(const GaussPoint<NumNodes>& point,
-                                     const Kinematics& kin) {
-  StrainMatrix<NumNodes> b;
-  for (int a = 0; a < NumNodes; ++a) {
-    const double n = point.shape[a];
-    const double dn = point.shape_slope[a];
-    b.template block<3, 3>(0, kDofsPerNode * a) <<
-        dn * kin.a1.x(), dn * kin.a1.y(), n * kin.strains(1),
-        dn * kin.a2.x(), dn * kin.a2.y(), -n * (1.0 + kin.strains(0)),
-        0.0,             0.0,             dn;
-  }
-  return b;
-}
-
+///
 /// Geometric stiffness Δδ(Γ1, Γ2)·(N, V) at fixed resultants. From the second variations
 ///   Δδ Γ1 = a2·δφ' Δβ + a2·Δφ' δβ − (φ'·a1) δβ Δβ
 ///   Δδ Γ2 = −a1·δφ' Δβ − a1·Δφ' δβ − (φ'·a2) δβ Δβ
 /// it is  g hᵀ + h gᵀ − c h hᵀ  with  w = N a2 − V a1,  c = φ'·(N a1 + V a2),
 /// g = (N_a' w, 0) per node (translations) and h = (0, 0, N_a) per node (rotation).
-template <int NumNodes>
-LocalMatrix<NumNodes> geometric_stiffness(const GaussPoint<NumNodes>& point,
-                                          const Kinematics& kin,
-                                          const Eigen::Vector3d& resultants) {
-  const double axial_force = resultants(0);
-  const double shear_force = resultants(1);
-  const Eigen::Vector2d w = axial_force * kin.a2 - shear_force * kin.a1;
-  const double c = kin.phi_slope.dot(axial_force * kin.a1 + shear_force * kin.a2);
-  LocalVector<NumNodes> g = LocalVector<NumNodes>::Zero();
-  LocalVector<NumNodes> h = LocalVector<NumNodes>::Zero();
-  for (int a = 0; a < NumNodes; ++a) {
-    g.template segment<2>(kDofsPerNode * a) = point.shape_slope[a] * w;
-    h(kDofsPerNode * a + 2) = point.shape[a];
-  }
-  return g * h.transpose() + h * g.transpose() - c * h * h.transpose();
-}
-
+///
 /// Adds one Gauss point's  P += w Bᵀ σ  and, when k is given,
 /// K += w (Bᵀ C B + K_geometric),  σ = (N, V, M) = C (Γ1, Γ2, κ).
+/// Written out from the structure of B and K_geometric above rather than as dense 3 × 3n and
+/// 3n × 3n products: B's κ row has only the rotation entries N_a', and K_geometric couples a
+/// translation only to a rotation and a rotation to a rotation; K is symmetric, so the upper
+/// triangle is summed and mirrored (k must be symmetric on entry: zero, or earlier points').
 template <int NumNodes>
 void add_gauss_point(const GaussPoint<NumNodes>& point, const Eigen::Vector3d& stiffness,
                      const StraightReference& reference, const LocalVector<NumNodes>& d,
                      Eigen::Map<LocalVector<NumNodes>>& p,
                      Eigen::Map<LocalMatrix<NumNodes>>* k) {
+  constexpr int n = kDofsPerNode * NumNodes;
   const Kinematics kin = kinematics_at(point, reference, d);
-  const StrainMatrix<NumNodes> b = strain_matrix(point, kin);
-  const Eigen::Vector3d resultants = stiffness.cwiseProduct(kin.strains);
-  p.noalias() += point.weight * (b.transpose() * resultants);
-  if (k != nullptr) {
-    const StrainMatrix<NumNodes> cb = stiffness.asDiagonal() * b;
-    k->noalias() += point.weight * (b.transpose() * cb);
-    *k += point.weight * geometric_stiffness(point, kin, resultants);
+  const Eigen::Vector3d sigma = stiffness.cwiseProduct(kin.strains);  // (N, V, M)
+  const double w = point.weight;
+  // The columns of B for node a: b0 = δΓ1, b1 = δΓ2 rows; δκ has N_a' at the rotation only.
+  double b0[n], b1[n];
+  for (int a = 0; a < NumNodes; ++a) {
+    const double dn = point.shape_slope[a], sh = point.shape[a];
+    b0[3 * a] = dn * kin.a1.x();
+    b0[3 * a + 1] = dn * kin.a1.y();
+    b0[3 * a + 2] = sh * kin.strains(1);
+    b1[3 * a] = dn * kin.a2.x();
+    b1[3 * a + 1] = dn * kin.a2.y();
+    b1[3 * a + 2] = -sh * (1.0 + kin.strains(0));
   }
+  for (int i = 0; i < n; ++i) p(i) += w * (b0[i] * sigma(0) + b1[i] * sigma(1));
+  for (int a = 0; a < NumNodes; ++a) p(3 * a + 2) += w * point.shape_slope[a] * sigma(2);
+  if (k == nullptr) return;
+
+  // Material part w (EA b0 b0ᵀ + GA b1 b1ᵀ + EI b2 b2ᵀ), symmetric: the upper triangle, then mirrored.
+  const double ea = w * stiffness(0), ga = w * stiffness(1), ei = w * stiffness(2);
+  double c0[n], c1[n];
+  for (int i = 0; i < n; ++i) {
+    c0[i] = ea * b0[i];
+    c1[i] = ga * b1[i];
+  }
+  auto& K = *k;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i <= j; ++i) K(i, j) += c0[i] * b0[j] + c1[i] * b1[j];
+  for (int a = 0; a < NumNodes; ++a)
+    for (int b = a; b < NumNodes; ++b) K(3 * a + 2, 3 * b + 2) += ei * point.shape_slope[a] * point.shape_slope[b];
+  // Geometric part w (g hᵀ + h gᵀ − c h hᵀ): g = (N_a' ω, 0) per node, h = (0, 0, N_a), with
+  // ω = N a2 − V a1 and c = φ'·(N a1 + V a2).
+  const Eigen::Vector2d omega = sigma(0) * kin.a2 - sigma(1) * kin.a1;
+  const double c = w * kin.phi_slope.dot(sigma(0) * kin.a1 + sigma(1) * kin.a2);
+  for (int a = 0; a < NumNodes; ++a) {
+    const double ga_x = w * point.shape_slope[a] * omega.x(), ga_y = w * point.shape_slope[a] * omega.y();
+    for (int b = 0; b < NumNodes; ++b) {
+      // translation of a with rotation of b: in the upper triangle when 3a + t < 3b + 2
+      const double hb = point.shape[b];
+      const int row_x = 3 * a, row_y = 3 * a + 1, col = 3 * b + 2;
+      if (row_x <= col) K(row_x, col) += ga_x * hb;
+      else K(col, row_x) += ga_x * hb;
+      if (row_y <= col) K(row_y, col) += ga_y * hb;
+      else K(col, row_y) += ga_y * hb;
+    }
+  }
+  for (int a = 0; a < NumNodes; ++a)
+    for (int b = a; b < NumNodes; ++b) K(3 * a + 2, 3 * b + 2) -= c * point.shape[a] * point.shape[b];
+  // The lower triangle.
+  for (int j = 0; j < n; ++j)
+    for (int i = j + 1; i < n; ++i) K(i, j) = K(j, i);
 }
 
 template <int NumNodes>

@@ -73,8 +73,8 @@ Vector deformed(int size, double scale) {
 
 // A beam with its System and its Newton matrix at a deformed state.
 struct Beam {
-  explicit Beam(int elements)
-      : scenario(beam_scenario(elements)), system(scenario->model, "klu"), d(deformed(system.size(), 0.05)),
+  explicit Beam(int elements, int threads = 1)
+      : scenario(beam_scenario(elements)), system(scenario->model, "klu", threads), d(deformed(system.size(), 0.05)),
         v(deformed(system.size(), 0.5)) {
     system.evaluate(kDt, d, v, force, &kNewmark);
   }
@@ -99,10 +99,10 @@ struct Beam {
 
 // Google Benchmark calls a kernel several times while it settles the iteration count: the
 // beams are built once a size and kept.
-Beam& beam_of(int elements) {
-  static std::map<int, std::unique_ptr<Beam>> beams;
-  auto& beam = beams[elements];
-  if (!beam) beam = std::make_unique<Beam>(elements);
+Beam& beam_of(int elements, int threads = 1) {
+  static std::map<std::pair<int, int>, std::unique_ptr<Beam>> beams;
+  auto& beam = beams[{elements, threads}];
+  if (!beam) beam = std::make_unique<Beam>(elements, threads);
   return *beam;
 }
 
@@ -169,6 +169,19 @@ void BM_SystemEvaluate(benchmark::State& state) {
     benchmark::DoNotOptimize(beam.system.jacobian().valuePtr());
     benchmark::ClobberMemory();
   }
+  set_size_counters(state, beam, 16.0 * beam.nonzeros() + 24.0 * beam.dofs());
+}
+
+// The same on `run.threads` = range(1) threads (colored parallel assembly, sets of ≥ 2048
+// elements): the speed-up of element evaluation and assembly, 1 against 2 threads.
+void BM_SystemEvaluateThreads(benchmark::State& state) {
+  Beam& beam = beam_of(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  for (auto _ : state) {
+    beam.system.evaluate(kDt, beam.d, beam.v, beam.force, &kNewmark);
+    benchmark::DoNotOptimize(beam.system.jacobian().valuePtr());
+    benchmark::ClobberMemory();
+  }
+  state.counters["threads"] = static_cast<double>(state.range(1));
   set_size_counters(state, beam, 16.0 * beam.nonzeros() + 24.0 * beam.dofs());
 }
 
@@ -287,6 +300,12 @@ void register_beam_kernels() {
     benchmark::RegisterBenchmark("BM_SystemEvaluate", BM_SystemEvaluate)->Arg(n)->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark("BM_SystemForce", BM_SystemForce)->Arg(n)->Unit(benchmark::kMicrosecond);
   }
+  for (const int n : {100000, 1000000})
+    for (const int threads : {1, 2})
+      benchmark::RegisterBenchmark("BM_SystemEvaluateThreads", BM_SystemEvaluateThreads)
+          ->Args({n, threads})
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
   for (const std::string& name : strand::linear_solver_names()) {
     for (const int n : kSizes) {
       if (name == "dense" && 3 * n > kDenseMaxDofs) continue;

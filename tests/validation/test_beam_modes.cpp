@@ -241,7 +241,11 @@ TEST(BeamModes, DenseAndSpectraAgreeOnTwoHundredElements) {
     EXPECT_EQ(a.rigid, b.rigid) << "mode " << k + 1;
     if (a.rigid) continue;
     EXPECT_NEAR(b.omega.real() / a.omega.real(), 1.0, 1e-9) << "mode " << k + 1;  // measured ≤ 2.3e-11
-    EXPECT_LT((a.shape - b.shape).cwiseAbs().maxCoeff(), 1e-7 * a.shape.cwiseAbs().maxCoeff()) << "mode " << k + 1;
+    // Up to the sign: the normalization makes the largest |component| positive, and where two
+    // components of opposite sign tie to round-off (mode 9 here) the two paths may pick
+    // different ones.
+    const double apart = std::min((a.shape - b.shape).cwiseAbs().maxCoeff(), (a.shape + b.shape).cwiseAbs().maxCoeff());
+    EXPECT_LT(apart, 1e-7 * a.shape.cwiseAbs().maxCoeff()) << "mode " << k + 1;
   }
 }
 
