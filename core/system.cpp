@@ -18,6 +18,8 @@ namespace {
 
 // Below this many elements in a set, one thread assembles it (a parallel region costs a few µs).
 constexpr std::size_t kParallelMinElements = 2048;
+// add_element keeps the equations of elements with up to this many DOFs on the stack.
+constexpr std::size_t kCachedDofs = 32;
 
 }  // namespace
 
@@ -195,9 +197,14 @@ void System::add_element(std::size_t s, std::size_t e, ElementScratch& x, const 
   const auto& set = model_.element_sets[s];
   const std::size_t n = set.dofs_per_element;
   const auto element_dofs = set.element_dofs(e);
+  // The element's equations, looked up once (elements of up to kCachedDofs DOFs: all built-in ones).
+  int cached[kCachedDofs];
+  const bool cache = n <= kCachedDofs;
+  const auto equation = [&](std::size_t a) { return cache ? cached[a] : dofs_.equation(element_dofs[a]); };
   for (std::size_t a = 0; a < n; ++a) {
     const DofId dof = element_dofs[a];
     const int eq = dofs_.equation(dof);
+    if (cache) cached[a] = eq;
     x.d[a] = eq >= 0 ? d[eq] : eliminated_d_[dof];
     x.v[a] = eq >= 0 ? v[eq] : eliminated_v_[dof];
   }
@@ -208,13 +215,27 @@ void System::add_element(std::size_t s, std::size_t e, ElementScratch& x, const 
   }
   set.elements[e]->evaluate(eval);
   for (std::size_t a = 0; a < n; ++a) {
-    const int eq = dofs_.equation(element_dofs[a]);
+    const int eq = equation(a);
     if (eq < 0) continue;
     force[eq] -= x.p[a];
     force_magnitude_[eq] += std::abs(x.p[a]);
   }
   if (!coefficients) return;
-  add_stiffness_magnitude(s, e, x.k);
+  if (!cache) {
+    add_stiffness_magnitude(s, e, x.k);
+  } else {
+    // force_roundoff's row sums Σ_b |k_ab| h_b as add_stiffness_magnitude forms them (the same
+    // terms in the same order), in one pass over k with the matrix entries below.
+    double row_sum[kCachedDofs] = {};
+    const double h = element_size_[s][e];
+    const auto& rotation = local_rotation_[s];
+    for (std::size_t b = 0; b < n; ++b) {
+      const double scale = rotation[b] ? 1.0 : h;
+      for (std::size_t a = 0; a < n; ++a) row_sum[a] += std::abs(x.k[b * n + a]) * scale;
+    }
+    for (std::size_t a = 0; a < n; ++a)
+      if (cached[a] >= 0) force_roundoff_[cached[a]] += std::numeric_limits<double>::epsilon() * row_sum[a];
+  }
   double* values = jacobian_.valuePtr();
   const auto slots = assembler_.element_slots(s, e);
   const double stiffness = coefficients->stiffness, damping = coefficients->damping;
