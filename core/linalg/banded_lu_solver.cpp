@@ -55,6 +55,7 @@ bool BandedLuSolver::factorize(const SparseMatrix& a) {
   for (int c = 0; c < std::min(kv_, n); ++c) load_column(a, c);
 
   double smallest = INFINITY, largest = 0.0;
+  int farthest_pivot = 0;
   int last_column = 0;  // the last column the row interchanges so far reach (ju in dgbtf2)
   for (int j = 0; j < n; ++j) {
     if (j + kv_ < n) load_column(a, j + kv_);
@@ -64,6 +65,7 @@ bool BandedLuSolver::factorize(const SparseMatrix& a) {
     for (int r = 1; r <= below; ++r)
       if (std::abs(column[r]) > std::abs(column[pivot])) pivot = r;
     pivot_row_[static_cast<std::size_t>(j)] = j + pivot;
+    farthest_pivot = std::max(farthest_pivot, pivot);
     const double u = column[pivot];
     if (!std::isfinite(u) || u == 0.0) return false;
     smallest = std::min(smallest, std::abs(u));
@@ -82,6 +84,9 @@ bool BandedLuSolver::factorize(const SparseMatrix& a) {
       for (int r = 1; r <= below; ++r) target[r] -= column[r] * f;
     }
   }
+  // Row interchanges reach U's columns up to ku + pivot beyond the diagonal: without them U
+  // has A's upper bandwidth, and the solve skips the fill rows, which stay zero.
+  u_upper_ = std::min(kv_, ku + farthest_pivot);
   factorized_ = smallest / largest >= kSingularPivotRatio;
   return factorized_;
 }
@@ -99,11 +104,11 @@ void BandedLuSolver::solve(const Vector& b, Vector& x) {
     const double* column = &at(j, j);
     for (int r = 1; r <= below; ++r) y[j + r] -= column[r] * y[j];
   }
-  for (int j = n - 1; j >= 0; --j) {  // U x = y by columns; U has upper bandwidth kv
+  for (int j = n - 1; j >= 0; --j) {  // U x = y by columns; U has upper bandwidth u_upper ≤ kv
     const double* column = &at(j, j);  // column[-s] = U(j − s, j)
     const double xj = y[j] * inverse_pivot_[static_cast<std::size_t>(j)];
     y[j] = xj;
-    const int above = std::min(kv_, j);
+    const int above = std::min(u_upper_, j);
     for (int s = 1; s <= above; ++s) y[j - s] -= column[-s] * xj;
   }
 }

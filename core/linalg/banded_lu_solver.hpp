@@ -43,6 +43,7 @@ class BandedLuSolver final : public LinearSolver {
   int size_ = -1;
   int nonzeros_ = -1;
   int kv_ = 0;
+  int u_upper_ = 0;  ///< U's upper bandwidth after the last factorization: ku plus the farthest row interchange
   std::size_t ld_ = 0;
   std::vector<double> lu_;
   std::vector<int> pivot_row_;  ///< row interchanged with row j at step j
