@@ -68,31 +68,62 @@ std::vector<int> equations(const DofMap& map, std::span<const DofId> dofs) {
   return eqs;
 }
 
-// Greedy coloring of a set's elements by shared free equations (see element_order()). Up to
-// 64 colors are tracked by a bit mask per equation; an element that finds all 64 taken (a node
-// shared by more than 64 elements) goes into a last group that is assembled serially.
-void color_elements(const ElementSet& set, const DofMap& dofs, std::vector<int>& order, std::vector<int>& begin) {
-  constexpr int kMaxColors = Assembler::kUncoloredGroup;
-  std::vector<std::uint64_t> used(static_cast<std::size_t>(dofs.equation_count()), 0);
-  std::vector<int> color(set.elements.size());
+// The coloring of a set: element_order, block_begin, color_blocks of Assembler.
+struct Coloring {
+  std::vector<int> order, block_begin, color_blocks;
+  int uncolored = 0;  // elements in the serial group
   int colors = 0;
-  for (std::size_t e = 0; e < set.elements.size(); ++e) {
+};
+
+// Greedy coloring of a set's blocks of `block_size` consecutive elements by shared free
+// equations (see element_order()). Up to 64 colors are tracked by a bit mask per equation; a
+// block that finds all 64 taken goes into a last group that is assembled serially.
+Coloring color_blocks(const ElementSet& set, const DofMap& dofs, int block_size) {
+  constexpr int kMaxColors = Assembler::kUncoloredGroup;
+  const int elements = static_cast<int>(set.elements.size());
+  const int blocks = (elements + block_size - 1) / block_size;
+  std::vector<std::uint64_t> used(static_cast<std::size_t>(dofs.equation_count()), 0);
+  std::vector<int> color(static_cast<std::size_t>(blocks));
+  Coloring out;
+  const auto each_equation = [&](int block, auto&& f) {
+    for (int e = block * block_size; e < std::min(elements, (block + 1) * block_size); ++e)
+      for (DofId d : set.element_dofs(static_cast<std::size_t>(e)))
+        if (const int eq = dofs.equation(d); eq >= 0) f(static_cast<std::size_t>(eq));
+  };
+  for (int k = 0; k < blocks; ++k) {
     std::uint64_t taken = 0;
-    for (DofId d : set.element_dofs(e))
-      if (const int eq = dofs.equation(d); eq >= 0) taken |= used[static_cast<std::size_t>(eq)];
+    each_equation(k, [&](std::size_t eq) { taken |= used[eq]; });
     const int c = taken == ~std::uint64_t{0} ? kMaxColors : std::countr_one(taken);
-    color[e] = c;
-    colors = std::max(colors, c + 1);
-    if (c == kMaxColors) continue;
-    for (DofId d : set.element_dofs(e))
-      if (const int eq = dofs.equation(d); eq >= 0) used[static_cast<std::size_t>(eq)] |= std::uint64_t{1} << c;
+    color[static_cast<std::size_t>(k)] = c;
+    out.colors = std::max(out.colors, c + 1);
+    if (c == kMaxColors) {
+      out.uncolored += std::min(elements, (k + 1) * block_size) - k * block_size;
+      continue;
+    }
+    each_equation(k, [&](std::size_t eq) { used[eq] |= std::uint64_t{1} << c; });
   }
-  begin.assign(static_cast<std::size_t>(colors) + 1, 0);
-  for (int c : color) ++begin[static_cast<std::size_t>(c) + 1];
-  for (int c = 0; c < colors; ++c) begin[c + 1] += begin[c];
-  order.resize(set.elements.size());
-  std::vector<int> next(begin.begin(), begin.end() - 1);
-  for (std::size_t e = 0; e < set.elements.size(); ++e) order[static_cast<std::size_t>(next[color[e]]++)] = static_cast<int>(e);
+  // Blocks by color (stable: element order within a color), elements by block.
+  std::vector<int> by_color;
+  out.color_blocks.assign(static_cast<std::size_t>(out.colors) + 1, 0);
+  for (int c : color) ++out.color_blocks[static_cast<std::size_t>(c) + 1];
+  for (int c = 0; c < out.colors; ++c) out.color_blocks[c + 1] += out.color_blocks[c];
+  by_color.resize(static_cast<std::size_t>(blocks));
+  std::vector<int> next(out.color_blocks.begin(), out.color_blocks.end() - 1);
+  for (int k = 0; k < blocks; ++k) by_color[static_cast<std::size_t>(next[color[k]]++)] = k;
+  out.block_begin.push_back(0);
+  for (int k : by_color) {
+    for (int e = k * block_size; e < std::min(elements, (k + 1) * block_size); ++e) out.order.push_back(e);
+    out.block_begin.push_back(static_cast<int>(out.order.size()));
+  }
+  return out;
+}
+
+// Blocks of kBlockElements, unless a badly numbered mesh makes its blocks need many colors or
+// leaves many elements uncolored: then single elements, which color like the mesh itself.
+Coloring color_elements(const ElementSet& set, const DofMap& dofs) {
+  Coloring blocks = color_blocks(set, dofs, Assembler::kBlockElements);
+  const bool blocks_serve = blocks.colors <= 8 && 16 * blocks.uncolored <= static_cast<int>(set.elements.size());
+  return blocks_serve ? blocks : color_blocks(set, dofs, 1);
 }
 
 // Every element's equations with themselves, every controller's acts_on with its senses.
@@ -128,7 +159,10 @@ Assembler::Assembler(const Model& model, const DofMap& dofs) : pattern_(coupled_
           slots[e * n * n + b * n + a] = eqs[a] >= 0 && eqs[b] >= 0 ? slot_of(pattern_, eqs[a], eqs[b]) : -1;
     }
     element_slots_.push_back(std::move(slots));
-    color_elements(set, dofs, element_order_.emplace_back(), color_begin_.emplace_back());
+    Coloring coloring = color_elements(set, dofs);
+    element_order_.push_back(std::move(coloring.order));
+    block_begin_.push_back(std::move(coloring.block_begin));
+    color_blocks_.push_back(std::move(coloring.color_blocks));
   }
   for (const auto& f : model.forces) {
     const Coupling& c = f.controller->coupling();

@@ -29,15 +29,22 @@ class Assembler {
   /// Value slots of force provider c: column-major acts×senses, -1 where fixed.
   std::span<const int> force_slots(std::size_t c) const { return force_slots_[c]; }
 
-  /// The elements of set s in assembly order, grouped by color: no two elements of one color
-  /// share a free equation, so a color's elements may be assembled concurrently. Color k is
-  /// element_order(s)[color_begin(s)[k] .. color_begin(s)[k + 1]). Greedy coloring in element
-  /// order (a chain gets two colors: even and odd elements).
+  /// The elements of set s in assembly order, grouped by color and, within a color, into
+  /// blocks of consecutive elements: no two blocks of one color share a free equation, so a
+  /// color's blocks may be assembled concurrently, each by one thread in element order.
+  /// Block k is element_order(s)[block_begin(s)[k] .. block_begin(s)[k + 1]); color c is blocks
+  /// color_blocks(s)[c] .. color_blocks(s)[c + 1]. Greedy coloring of blocks of
+  /// kBlockElements in element order (a chain gets two colors: even and odd blocks), or of
+  /// single elements when the blocks of a badly numbered mesh would need too many colors.
   std::span<const int> element_order(std::size_t set) const { return element_order_[set]; }
-  std::span<const int> color_begin(std::size_t set) const { return color_begin_[set]; }
-  /// Index of the last group, for elements that found all 64 colors taken (a node shared by
-  /// more than 64 elements): its elements may share equations and are assembled serially.
+  std::span<const int> block_begin(std::size_t set) const { return block_begin_[set]; }
+  std::span<const int> color_blocks(std::size_t set) const { return color_blocks_[set]; }
+  /// Index of the last group, for blocks that found all 64 colors taken (a node shared by
+  /// more than 64 blocks): its blocks may share equations and are assembled serially.
   static constexpr int kUncoloredGroup = 64;
+  /// Elements a block: enough that a thread streams through its own part of the matrix,
+  /// few enough that a set of 2048 elements still has blocks for two threads to share.
+  static constexpr int kBlockElements = 128;
 
  private:
   SparseMatrix pattern_;
@@ -45,7 +52,8 @@ class Assembler {
   std::vector<std::vector<int>> element_slots_;
   std::vector<std::vector<int>> force_slots_;
   std::vector<std::vector<int>> element_order_;
-  std::vector<std::vector<int>> color_begin_;
+  std::vector<std::vector<int>> block_begin_;
+  std::vector<std::vector<int>> color_blocks_;
 };
 
 }  // namespace strand

@@ -262,29 +262,31 @@ void System::add_element_set(std::size_t s, const Vector& d, const Vector& v, Ve
   // thread and every matrix and force entry receives its contributions in color order,
   // whatever the number of threads: results are bitwise the same for every threads >= 2
   // (they differ from threads = 1, which adds in element order, in the last bits).
-  const auto begin = assembler_.color_begin(s);
-  const int colors = static_cast<int>(begin.size()) - 1;
+  const auto block_begin = assembler_.block_begin(s);
+  const auto color_blocks = assembler_.color_blocks(s);
+  const int colors = static_cast<int>(color_blocks.size()) - 1;
   std::exception_ptr failure;
 #pragma omp parallel num_threads(threads_)
   {
     const int thread = omp_get_thread_num();
     ElementScratch& x = thread == 0 ? element_scratch_[s] : thread_scratch_[static_cast<std::size_t>(thread - 1)][s];
-    const auto guarded = [&](int first, int last) {
+    const auto guarded = [&](int first_block, int last_block) {  // blocks [first, last), in order
       try {
-        for (int i = first; i < last; ++i) add_element(s, static_cast<std::size_t>(order[i]), x, d, v, force, coefficients);
+        for (int i = block_begin[first_block]; i < block_begin[last_block]; ++i)
+          add_element(s, static_cast<std::size_t>(order[i]), x, d, v, force, coefficients);
       } catch (...) {
 #pragma omp critical(strand_assembly_failure)
         if (!failure) failure = std::current_exception();
       }
     };
     for (int c = 0; c < colors; ++c) {
-      if (c == Assembler::kUncoloredGroup) {  // its elements may share equations: one thread
+      if (c == Assembler::kUncoloredGroup) {  // its blocks may share equations: one thread
 #pragma omp single
-        guarded(begin[c], begin[c + 1]);
+        guarded(color_blocks[c], color_blocks[c + 1]);
         continue;
       }
 #pragma omp for schedule(static)
-      for (int i = begin[c]; i < begin[c + 1]; ++i) guarded(i, i + 1);
+      for (int k = color_blocks[c]; k < color_blocks[c + 1]; ++k) guarded(k, k + 1);
     }
   }
   if (failure) std::rethrow_exception(failure);
@@ -294,17 +296,50 @@ void System::add_element_set(std::size_t s, const Vector& d, const Vector& v, Ve
 void System::evaluate(double t, const Vector& d, const Vector& v, Vector& force,
                       const MatrixCoefficients* coefficients) {
   set_time(t);
-  force.setZero(size());
-  force_magnitude_.setZero();
+  if (force.size() != size()) force.resize(size());
+  zero(force);
+  zero(force_magnitude_);
   if (coefficients) {
-    force_roundoff_.setZero();
+    zero(force_roundoff_);
     start_jacobian(coefficients->mass);
   }
   for (std::size_t s = 0; s < model_.element_sets.size(); ++s) add_element_set(s, d, v, force, coefficients);
   for (std::size_t c = 0; c < model_.forces.size(); ++c) add_force_provider(c, t, d, v, force, coefficients);
   add_prescribed_inertia(force);
-  force_magnitude_norm_ = force_magnitude_.norm();
-  if (coefficients) force_roundoff_norm_ = force_roundoff_.norm();
+  force_magnitude_norm_ = norm(force_magnitude_);
+  if (coefficients) force_roundoff_norm_ = norm(force_roundoff_);
+}
+
+// On threads ≥ 2, large vectors are cleared and their norms summed by the threads too (else a
+// tenth of a threaded evaluation at 10^6 elements). The norm adds fixed chunks' sums in chunk
+// order: the same bits for any number of threads ≥ 2 (threads = 1 keeps Eigen's norm).
+namespace {
+constexpr Eigen::Index kChunk = 1 << 14;
+}  // namespace
+
+void System::zero(Vector& x) const {
+  const Eigen::Index count = x.size();
+  if (threads_ == 1 || count < 4 * kChunk) {
+    x.setZero();
+    return;
+  }
+  double* p = x.data();
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (Eigen::Index i = 0; i < count; ++i) p[i] = 0.0;
+}
+
+double System::norm(const Vector& x) {
+  const Eigen::Index count = x.size();
+  if (threads_ == 1 || count < 4 * kChunk) return x.norm();
+  const Eigen::Index chunks = (count + kChunk - 1) / kChunk;
+  std::vector<double>& sums = norm_chunks_;
+  sums.resize(static_cast<std::size_t>(chunks));
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (Eigen::Index c = 0; c < chunks; ++c)
+    sums[static_cast<std::size_t>(c)] = x.segment(c * kChunk, std::min(kChunk, count - c * kChunk)).squaredNorm();
+  double total = 0.0;
+  for (double s : sums) total += s;
+  return std::sqrt(total);
 }
 
 void System::gather(std::size_t c, const Vector& d, const Vector& v, ForceScratch& s) const {

@@ -137,6 +137,9 @@ class System {
                    Vector& force, const MatrixCoefficients* coefficients);
   /// Adds ε Σ_b |k_ab|·h_b of element e of set s to the per-equation round-off (force_roundoff()).
   void add_stiffness_magnitude(std::size_t s, std::size_t e, std::span<const double> k);
+  /// x = 0 and ||x||, on the assembly threads for large x (the same bits for any threads ≥ 2).
+  void zero(Vector& x) const;
+  double norm(const Vector& x);
   /// jacobian() values = mass·M (every entry written), the start of an assembly.
   void start_jacobian(double mass);
   void set_step_motions(double t0, double t1);
@@ -160,7 +163,6 @@ class System {
   double force_magnitude_norm_ = 0.0;
   std::unique_ptr<LinearSolver> solver_;
   bool analyzed_ = false;
-  std::unique_ptr<LinearSolver> mass_solver_;  // unused (kept for the layout plugins see)
   // Added after the members above so that their offsets (read by inline accessors compiled
   // into plugins) stay as they were.
   // Energy–momentum steps: eliminated DOFs at the step's start and end, the conserving
@@ -183,6 +185,7 @@ class System {
   std::vector<std::vector<char>> local_rotation_;   // per set, per local DOF
   Vector force_roundoff_;
   double force_roundoff_norm_ = 0.0;
+  std::vector<double> norm_chunks_;  // norm()'s partial sums, sized on first use
   void build_full_mass();
 };
 

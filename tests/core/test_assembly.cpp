@@ -179,8 +179,10 @@ namespace strand {
 namespace {
 
 // A chain of `count` random linear elements (3 DOFs per node, nodes i and i+1), plus random
-// elements that join far-apart nodes so the coloring meets nodes shared by many elements.
-Model random_chain(int count, unsigned seed, int far_links) {
+// elements that join node 0 to far-apart nodes, so the coloring meets a node shared by many
+// elements: after the chain in the numbering, or interleaved with it (one every count/far_links
+// elements), which puts node 0 into more than 64 blocks.
+Model random_chain(int count, unsigned seed, int far_links, bool interleaved = false) {
   std::mt19937 rng(seed);
   Model model;
   for (int i = 0; i <= count; ++i) model.add_node("n" + std::to_string(i), {double(i), 0.0});
@@ -191,9 +193,13 @@ Model random_chain(int count, unsigned seed, int far_links) {
   set.dofs_per_element = 6;
   set.velocity_dependent = true;
   std::uniform_int_distribution<int> node(0, count);
+  const int every = far_links > 0 ? count / far_links : 0;
+  int chain = 0, far = 0;
   for (int e = 0; e < count + far_links; ++e) {
-    const int a = e < count ? e : 0;  // the far links all start at node 0: > 64 share it
-    const int b = e < count ? e + 1 : std::max(2, node(rng));
+    const bool far_link = far < far_links && (interleaved ? e % (every + 1) == every : chain == count);
+    const int a = far_link ? 0 : chain;  // the far links all start at node 0: > 64 share it
+    const int b = far_link ? std::max(2, node(rng)) : chain + 1;
+    (far_link ? far : chain)++;
     for (int n : {a, b}) {
       set.nodes.push_back(n);
       for (const auto& name : set.node_dofs) set.dofs.push_back(model.dof(n, name));
@@ -205,61 +211,87 @@ Model random_chain(int count, unsigned seed, int far_links) {
 }
 
 TEST(Assembly, ColorsShareNoEquationAndCoverEveryElementOnce) {
-  for (int far_links : {0, 100}) {
-    Model model = random_chain(5000, 3u, far_links);
+  struct Case {
+    int far_links;
+    bool interleaved;
+  };
+  for (const Case k : {Case{0, false}, Case{100, false}, Case{100, true}}) {
+    Model model = random_chain(5000, 3u, k.far_links, k.interleaved);
     const DofMap dofs(model);
     const Assembler assembler(model, dofs);
     const auto order = assembler.element_order(0);
-    const auto begin = assembler.color_begin(0);
+    const auto blocks = assembler.block_begin(0);
+    const auto colors = assembler.color_blocks(0);
     std::vector<int> seen(model.element_sets[0].elements.size(), 0);
     for (int e : order) ++seen[static_cast<std::size_t>(e)];
-    EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int k) { return k == 1; }));
-    for (std::size_t c = 0; c + 1 < begin.size(); ++c) {
+    EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int n) { return n == 1; }));
+    ASSERT_EQ(blocks.back(), static_cast<int>(order.size()));
+    ASSERT_EQ(colors.back(), static_cast<int>(blocks.size()) - 1);
+    for (std::size_t c = 0; c + 1 < colors.size(); ++c) {
       if (static_cast<int>(c) == Assembler::kUncoloredGroup) continue;  // serial by design
-      std::vector<char> used(static_cast<std::size_t>(dofs.equation_count()), 0);
-      for (int i = begin[c]; i < begin[c + 1]; ++i)
-        for (DofId d : model.element_sets[0].element_dofs(static_cast<std::size_t>(order[i]))) {
-          const int eq = dofs.equation(d);
-          if (eq < 0) continue;
-          EXPECT_FALSE(used[static_cast<std::size_t>(eq)]) << "color " << c << " shares equation " << eq;
-          used[static_cast<std::size_t>(eq)] = 1;
-        }
+      std::vector<int> owner(static_cast<std::size_t>(dofs.equation_count()), -1);  // block using an equation
+      for (int b = colors[c]; b < colors[c + 1]; ++b)
+        for (int i = blocks[b]; i < blocks[b + 1]; ++i)
+          for (DofId d : model.element_sets[0].element_dofs(static_cast<std::size_t>(order[i]))) {
+            const int eq = dofs.equation(d);
+            if (eq < 0) continue;
+            int& o = owner[static_cast<std::size_t>(eq)];
+            EXPECT_TRUE(o == -1 || o == b) << "color " << c << ": blocks " << o << " and " << b << " share equation " << eq;
+            o = b;
+          }
     }
-    if (far_links == 0) EXPECT_EQ(begin.size(), 3u) << "a chain takes two colors";
-    else EXPECT_EQ(static_cast<int>(begin.size()), Assembler::kUncoloredGroup + 2) << "node 0 is shared by > 64";
+    const int largest_block = [&] {
+      int m = 0;
+      for (std::size_t b = 0; b + 1 < blocks.size(); ++b) m = std::max(m, blocks[b + 1] - blocks[b]);
+      return m;
+    }();
+    if (!k.interleaved) {
+      EXPECT_EQ(largest_block, Assembler::kBlockElements);
+      if (k.far_links == 0) {
+        EXPECT_EQ(colors.size(), 3u) << "a chain takes two colors";
+      }
+    } else {
+      // Node 0 in ~100 blocks: too many colors for blocks, so single elements, of which the
+      // 100 on node 0 fill 64 colors and the serial group.
+      EXPECT_EQ(largest_block, 1);
+      EXPECT_EQ(static_cast<int>(colors.size()), Assembler::kUncoloredGroup + 2) << "node 0 is shared by > 64";
+    }
   }
 }
 
 TEST(Assembly, ThreadCountChangesNoBitAboveOneThreadAndOnlyRoundOffAgainstOne) {
-  // 5000 elements (> the 2048 from which a set is assembled in parallel), 100 of them on node 0.
-  Model model = random_chain(5000, 4u, 100);
-  std::mt19937 rng(9u);
-  std::uniform_real_distribution<double> u(-1, 1);
-  const MatrixCoefficients coef{0.7, 0.3, 1.9};
-  std::vector<Vector> forces;
-  std::vector<std::vector<double>> values;
-  Vector d, v;
-  for (int threads : {1, 2, 3}) {
-    System system(model, "klu", threads);
-    if (d.size() == 0) {
-      d.resize(system.size());
-      v.resize(system.size());
-      for (int i = 0; i < system.size(); ++i) d[i] = u(rng), v[i] = u(rng);
+  // 5000 elements (> the 2048 from which a set is assembled in parallel), 100 of them on
+  // node 0: in blocks, and interleaved, which makes single elements and a serial group.
+  for (const bool interleaved : {false, true}) {
+    Model model = random_chain(5000, 4u, 100, interleaved);
+    std::mt19937 rng(9u);
+    std::uniform_real_distribution<double> u(-1, 1);
+    const MatrixCoefficients coef{0.7, 0.3, 1.9};
+    std::vector<Vector> forces;
+    std::vector<std::vector<double>> values;
+    Vector d, v;
+    for (int threads : {1, 2, 3}) {
+      System system(model, "klu", threads);
+      if (d.size() == 0) {
+        d.resize(system.size());
+        v.resize(system.size());
+        for (int i = 0; i < system.size(); ++i) d[i] = u(rng), v[i] = u(rng);
+      }
+      Vector force;
+      system.evaluate(0.0, d, v, force, &coef);
+      forces.push_back(force);
+      values.emplace_back(system.jacobian().valuePtr(), system.jacobian().valuePtr() + system.jacobian().nonZeros());
     }
-    Vector force;
-    system.evaluate(0.0, d, v, force, &coef);
-    forces.push_back(force);
-    values.emplace_back(system.jacobian().valuePtr(), system.jacobian().valuePtr() + system.jacobian().nonZeros());
+    EXPECT_TRUE(forces[1] == forces[2]);
+    EXPECT_TRUE(values[1] == values[2]);
+    EXPECT_LT((forces[0] - forces[1]).lpNorm<Eigen::Infinity>(), 1e-12 * forces[0].lpNorm<Eigen::Infinity>());
+    double worst = 0.0, largest = 0.0;
+    for (std::size_t i = 0; i < values[0].size(); ++i) {
+      worst = std::max(worst, std::abs(values[0][i] - values[1][i]));
+      largest = std::max(largest, std::abs(values[0][i]));
+    }
+    EXPECT_LT(worst, 1e-12 * largest);
   }
-  EXPECT_TRUE(forces[1] == forces[2]);
-  EXPECT_TRUE(values[1] == values[2]);
-  EXPECT_LT((forces[0] - forces[1]).lpNorm<Eigen::Infinity>(), 1e-12 * forces[0].lpNorm<Eigen::Infinity>());
-  double worst = 0.0, largest = 0.0;
-  for (std::size_t i = 0; i < values[0].size(); ++i) {
-    worst = std::max(worst, std::abs(values[0][i] - values[1][i]));
-    largest = std::max(largest, std::abs(values[0][i]));
-  }
-  EXPECT_LT(worst, 1e-12 * largest);
 }
 
 }  // namespace
