@@ -174,7 +174,7 @@ void System::start_jacobian(double mass) {
     std::fill(values, values + count, 0.0);
     return;
   }
-#pragma omp parallel for simd num_threads(threads_) if (threads_ > 1 && count > 65536) schedule(static)
+#pragma omp parallel for num_threads(threads_) if (threads_ > 1 && count > 65536) schedule(static)
   for (Eigen::Index i = 0; i < count; ++i) values[i] = mass * m[i];
 }
 

@@ -305,6 +305,7 @@ void register_beam_kernels() {
       benchmark::RegisterBenchmark("BM_SystemEvaluateThreads", BM_SystemEvaluateThreads)
           ->Args({n, threads})
           ->Unit(benchmark::kMillisecond)
+          ->MinTime(2.0)  // a call at 10^6 takes 0.1-0.3 s: enough of them to see past the noise
           ->UseRealTime();
   for (const std::string& name : strand::linear_solver_names()) {
     for (const int n : kSizes) {
