@@ -270,8 +270,10 @@ class Report:
         """The goal: element evaluation and assembly (System::evaluate) at 10^6 on 1 and 2
         threads, from the kernel BM_SystemEvaluateThreads."""
         label = "speed-up of element evaluation and assembly from 1 to 2 threads at N = 10^6"
-        one = self.bench.get("BM_SystemEvaluateThreads/1000000/1/real_time")
-        two = self.bench.get("BM_SystemEvaluateThreads/1000000/2/real_time")
+        def kernel(threads):  # the name carries the kernel's options (min_time, real_time)
+            prefix = f"BM_SystemEvaluateThreads/1000000/{threads}/"
+            return next((b for name, b in self.bench.items() if name.startswith(prefix)), None)
+        one, two = kernel(1), kernel(2)
         if one and two:
             s = one["real_time"] / two["real_time"]
             return [label, f"≥ {fmt(GOAL_THREAD_SPEEDUP)}",
