@@ -118,7 +118,7 @@ void add_gauss_point(const GaussPoint<NumNodes>& point, const Eigen::Vector3d& s
   const Eigen::Vector3d sigma = stiffness.cwiseProduct(kin.strains);  // (N, V, M)
   const double w = point.weight;
   // The columns of B for node a: b0 = δΓ1, b1 = δΓ2 rows; δκ has N_a' at the rotation only.
-  double b0[n], b1[n];
+  double b0[n] = {}, b1[n] = {};
   for (int a = 0; a < NumNodes; ++a) {
     const double dn = point.shape_slope[a], sh = point.shape[a];
     b0[3 * a] = dn * kin.a1.x();
