@@ -18,8 +18,6 @@ namespace {
 
 // Below this many elements in a set, one thread assembles it (a parallel region costs a few µs).
 constexpr std::size_t kParallelMinElements = 2048;
-// add_element keeps the equations of elements with up to this many DOFs on the stack.
-constexpr std::size_t kCachedDofs = 32;
 
 }  // namespace
 
@@ -43,6 +41,7 @@ System::System(Model& model, const std::string& solver, int threads)
     s.c.resize(set.velocity_dependent ? n * n : 0);
     s.m.resize(n * n);
     s.d_end.resize(n);
+    s.eq.resize(n);
     element_scratch_.push_back(std::move(s));
     std::vector<const ConservingElement*> conserving;
     for (const auto& e : set.elements) conserving.push_back(conserving_element(*e));
@@ -178,13 +177,13 @@ void System::start_jacobian(double mass) {
   for (Eigen::Index i = 0; i < count; ++i) values[i] = mass * m[i];
 }
 
-void System::add_stiffness_magnitude(std::size_t s, std::size_t e, std::span<const double> k) {
-  const std::size_t n = static_cast<std::size_t>(model_.element_sets[s].dofs_per_element);
-  const auto element_dofs = model_.element_sets[s].element_dofs(e);
+void System::add_stiffness_magnitude(std::size_t s, std::size_t e, std::span<const int> equations,
+                                     std::span<const double> k) {
+  const std::size_t n = equations.size();
   const double h = element_size_[s][e];
   const auto& rotation = local_rotation_[s];
   for (std::size_t a = 0; a < n; ++a) {
-    const int eq = dofs_.equation(element_dofs[a]);
+    const int eq = equations[a];
     if (eq < 0) continue;
     double sum = 0.0;
     for (std::size_t b = 0; b < n; ++b) sum += std::abs(k[b * n + a]) * (rotation[b] ? 1.0 : h);
@@ -197,14 +196,9 @@ void System::add_element(std::size_t s, std::size_t e, ElementScratch& x, const 
   const auto& set = model_.element_sets[s];
   const std::size_t n = set.dofs_per_element;
   const auto element_dofs = set.element_dofs(e);
-  // The element's equations, looked up once (elements of up to kCachedDofs DOFs: all built-in ones).
-  int cached[kCachedDofs];
-  const bool cache = n <= kCachedDofs;
-  const auto equation = [&](std::size_t a) { return cache ? cached[a] : dofs_.equation(element_dofs[a]); };
   for (std::size_t a = 0; a < n; ++a) {
     const DofId dof = element_dofs[a];
-    const int eq = dofs_.equation(dof);
-    if (cache) cached[a] = eq;
+    const int eq = x.eq[a] = dofs_.equation(dof);
     x.d[a] = eq >= 0 ? d[eq] : eliminated_d_[dof];
     x.v[a] = eq >= 0 ? v[eq] : eliminated_v_[dof];
   }
@@ -215,27 +209,13 @@ void System::add_element(std::size_t s, std::size_t e, ElementScratch& x, const 
   }
   set.elements[e]->evaluate(eval);
   for (std::size_t a = 0; a < n; ++a) {
-    const int eq = equation(a);
+    const int eq = x.eq[a];
     if (eq < 0) continue;
     force[eq] -= x.p[a];
     force_magnitude_[eq] += std::abs(x.p[a]);
   }
   if (!coefficients) return;
-  if (!cache) {
-    add_stiffness_magnitude(s, e, x.k);
-  } else {
-    // force_roundoff's row sums Σ_b |k_ab| h_b as add_stiffness_magnitude forms them (the same
-    // terms in the same order), in one pass over k with the matrix entries below.
-    double row_sum[kCachedDofs] = {};
-    const double h = element_size_[s][e];
-    const auto& rotation = local_rotation_[s];
-    for (std::size_t b = 0; b < n; ++b) {
-      const double scale = rotation[b] ? 1.0 : h;
-      for (std::size_t a = 0; a < n; ++a) row_sum[a] += std::abs(x.k[b * n + a]) * scale;
-    }
-    for (std::size_t a = 0; a < n; ++a)
-      if (cached[a] >= 0) force_roundoff_[cached[a]] += std::numeric_limits<double>::epsilon() * row_sum[a];
-  }
+  add_stiffness_magnitude(s, e, x.eq, x.k);
   double* values = jacobian_.valuePtr();
   const auto slots = assembler_.element_slots(s, e);
   const double stiffness = coefficients->stiffness, damping = coefficients->damping;
@@ -332,13 +312,12 @@ double System::norm(const Vector& x) {
   const Eigen::Index count = x.size();
   if (threads_ == 1 || count < 4 * kChunk) return x.norm();
   const Eigen::Index chunks = (count + kChunk - 1) / kChunk;
-  std::vector<double>& sums = norm_chunks_;
-  sums.resize(static_cast<std::size_t>(chunks));
+  norm_chunks_.resize(static_cast<std::size_t>(chunks));
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (Eigen::Index c = 0; c < chunks; ++c)
-    sums[static_cast<std::size_t>(c)] = x.segment(c * kChunk, std::min(kChunk, count - c * kChunk)).squaredNorm();
+    norm_chunks_[static_cast<std::size_t>(c)] = x.segment(c * kChunk, std::min(kChunk, count - c * kChunk)).squaredNorm();
   double total = 0.0;
-  for (double s : sums) total += s;
+  for (double sum : norm_chunks_) total += sum;
   return std::sqrt(total);
 }
 
@@ -474,19 +453,19 @@ void System::evaluate_algorithmic(double t0, double t1, const Vector& d0, const 
       const auto element_dofs = set.element_dofs(e);
       for (std::size_t a = 0; a < n; ++a) {
         const DofId dof = element_dofs[a];
-        const int eq = dofs_.equation(dof);
+        const int eq = x.eq[a] = dofs_.equation(dof);
         x.d[a] = eq >= 0 ? d0[eq] : eliminated_d0_[dof];
         x.d_end[a] = eq >= 0 ? d1[eq] : eliminated_d1_[dof];
       }
       conserving_[s][e]->algorithmic_force(x.d, x.d_end, x.p, coefficients ? std::span<double>(x.k) : std::span<double>());
       for (std::size_t a = 0; a < n; ++a) {
-        const int eq = dofs_.equation(element_dofs[a]);
+        const int eq = x.eq[a];
         if (eq < 0) continue;
         force[eq] -= x.p[a];
         force_magnitude_[eq] += std::abs(x.p[a]);
       }
       if (!coefficients) continue;
-      add_stiffness_magnitude(s, e, x.k);
+      add_stiffness_magnitude(s, e, x.eq, x.k);
       const auto slots = assembler_.element_slots(s, e);
       for (std::size_t i = 0; i < n * n; ++i)
         if (slots[i] >= 0) values[slots[i]] += coefficients->stiffness * x.k[i];

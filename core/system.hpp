@@ -119,6 +119,7 @@ class System {
  private:
   struct ElementScratch {
     std::vector<double> d, v, p, k, c, m;
+    std::vector<int> eq;        // the element's equations (-1: fixed), looked up once per element
     std::vector<double> d_end;  // d1 of an energy–momentum step
   };
   struct ForceScratch {
@@ -135,8 +136,9 @@ class System {
                        const MatrixCoefficients* coefficients);
   void add_element(std::size_t s, std::size_t e, ElementScratch& x, const Vector& d, const Vector& v,
                    Vector& force, const MatrixCoefficients* coefficients);
-  /// Adds ε Σ_b |k_ab|·h_b of element e of set s to the per-equation round-off (force_roundoff()).
-  void add_stiffness_magnitude(std::size_t s, std::size_t e, std::span<const double> k);
+  /// Adds ε Σ_b |k_ab|·h_b of element e of set s, whose equations are eq, to the per-equation
+  /// round-off (force_roundoff()).
+  void add_stiffness_magnitude(std::size_t s, std::size_t e, std::span<const int> eq, std::span<const double> k);
   /// x = 0 and ||x||, on the assembly threads for large x (the same bits for any threads ≥ 2).
   void zero(Vector& x) const;
   double norm(const Vector& x);

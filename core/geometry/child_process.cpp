@@ -150,20 +150,22 @@ std::string run_in_child(const std::function<std::string()>& work, const ChildLi
   const double seconds = std::isfinite(limits.seconds) && limits.seconds > 0 ? limits.seconds : 1e9;
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<long long>(std::min(seconds, 1e9) * 1e3));
+  const auto stop_child = [pid] {
+    ::kill(pid, SIGKILL);
+    wait_for(pid);
+  };
   std::string answer;
   bool finished = false;
   try {
     finished = read_until_eof(fds[0], deadline, answer);
   } catch (...) {
     ::close(fds[0]);
-    ::kill(pid, SIGKILL);
-    wait_for(pid);
+    stop_child();
     throw;
   }
   ::close(fds[0]);
   if (!finished) {
-    ::kill(pid, SIGKILL);
-    wait_for(pid);
+    stop_child();
     throw ChildFailure("did not finish within " + seconds_text(seconds) + " s and was stopped");
   }
   const int status = wait_for(pid);

@@ -162,8 +162,7 @@ void BM_ElementsAll(benchmark::State& state) {
 // Bytes with the matrix: the Newton matrix's values written and the mass matrix's read once
 // (16 per nonzero), d and v read and the force written (24 per DOF). Force only: 24 per DOF.
 
-void BM_SystemEvaluate(benchmark::State& state) {
-  Beam& beam = beam_of(static_cast<int>(state.range(0)));
+void evaluate_kernel(benchmark::State& state, Beam& beam) {
   for (auto _ : state) {
     beam.system.evaluate(kDt, beam.d, beam.v, beam.force, &kNewmark);
     benchmark::DoNotOptimize(beam.system.jacobian().valuePtr());
@@ -172,17 +171,13 @@ void BM_SystemEvaluate(benchmark::State& state) {
   set_size_counters(state, beam, 16.0 * beam.nonzeros() + 24.0 * beam.dofs());
 }
 
+void BM_SystemEvaluate(benchmark::State& state) { evaluate_kernel(state, beam_of(static_cast<int>(state.range(0)))); }
+
 // The same on `run.threads` = range(1) threads (colored parallel assembly, sets of ≥ 2048
 // elements): the speed-up of element evaluation and assembly, 1 against 2 threads.
 void BM_SystemEvaluateThreads(benchmark::State& state) {
-  Beam& beam = beam_of(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
-  for (auto _ : state) {
-    beam.system.evaluate(kDt, beam.d, beam.v, beam.force, &kNewmark);
-    benchmark::DoNotOptimize(beam.system.jacobian().valuePtr());
-    benchmark::ClobberMemory();
-  }
+  evaluate_kernel(state, beam_of(static_cast<int>(state.range(0)), static_cast<int>(state.range(1))));
   state.counters["threads"] = static_cast<double>(state.range(1));
-  set_size_counters(state, beam, 16.0 * beam.nonzeros() + 24.0 * beam.dofs());
 }
 
 void BM_SystemForce(benchmark::State& state) {
@@ -213,18 +208,24 @@ void analyze_kernel(benchmark::State& state, const std::string& name) {
   set_size_counters(state, beam, 4.0 * (beam.nonzeros() + beam.dofs()));
 }
 
+// The solver `name` analyzed and factored on the beam's Newton matrix, or null (and the
+// kernel marked skipped) when the matrix was reported singular.
+std::unique_ptr<strand::LinearSolver> factored(benchmark::State& state, const std::string& name, const Beam& beam) {
+  auto solver = solver_for(name, beam);
+  solver->analyze(beam.system.jacobian());
+  if (solver->factorize(beam.system.jacobian())) return solver;
+  state.SkipWithError("the beam's Newton matrix was reported singular");
+  return nullptr;
+}
+
 // Numeric factorization after a first one (KLU's refactorization path, the others afresh), as
 // at every Newton iteration. Bytes: A read (values and row indices, 12 per nonzero) and band LU
 // factors written.
 void factorize_kernel(benchmark::State& state, const std::string& name) {
   const Beam& beam = beam_of(static_cast<int>(state.range(0)));
   const auto& a = beam.system.jacobian();
-  auto solver = solver_for(name, beam);
-  solver->analyze(a);
-  if (!solver->factorize(a)) {
-    state.SkipWithError("the beam's Newton matrix was reported singular");
-    return;
-  }
+  const auto solver = factored(state, name, beam);
+  if (!solver) return;
   for (auto _ : state) benchmark::DoNotOptimize(solver->factorize(a));
   set_size_counters(state, beam, 12.0 * beam.nonzeros() + beam.factor_bytes());
 }
@@ -234,12 +235,8 @@ void factorize_kernel(benchmark::State& state, const std::string& name) {
 void solve_kernel(benchmark::State& state, const std::string& name) {
   const Beam& beam = beam_of(static_cast<int>(state.range(0)));
   const auto& a = beam.system.jacobian();
-  auto solver = solver_for(name, beam);
-  solver->analyze(a);
-  if (!solver->factorize(a)) {
-    state.SkipWithError("the beam's Newton matrix was reported singular");
-    return;
-  }
+  const auto solver = factored(state, name, beam);
+  if (!solver) return;
   const Vector b = deformed(beam.dofs(), 1.0);
   Vector x(beam.dofs());
   for (auto _ : state) {
