@@ -147,7 +147,18 @@ SparseMatrix coupled_pattern(const Model& model, const DofMap& dofs) {
 }  // namespace
 
 Assembler::Assembler(const Model& model, const DofMap& dofs) : pattern_(coupled_pattern(model, dofs)) {
+  for (const auto& set : model.element_sets) {
+    Coloring coloring = color_elements(set, dofs);
+    element_order_.push_back(std::move(coloring.order));
+    block_begin_.push_back(std::move(coloring.block_begin));
+    color_blocks_.push_back(std::move(coloring.color_blocks));
+  }
+}
 
+void Assembler::map_slots(const Model& model, const DofMap& dofs) {
+  element_block_.clear();
+  element_slots_.clear();
+  force_slots_.clear();
   for (const auto& set : model.element_sets) {
     const std::size_t n = set.dofs_per_element;
     element_block_.push_back(n * n);
@@ -159,10 +170,6 @@ Assembler::Assembler(const Model& model, const DofMap& dofs) : pattern_(coupled_
           slots[e * n * n + b * n + a] = eqs[a] >= 0 && eqs[b] >= 0 ? slot_of(pattern_, eqs[a], eqs[b]) : -1;
     }
     element_slots_.push_back(std::move(slots));
-    Coloring coloring = color_elements(set, dofs);
-    element_order_.push_back(std::move(coloring.order));
-    block_begin_.push_back(std::move(coloring.block_begin));
-    color_blocks_.push_back(std::move(coloring.color_blocks));
   }
   for (const auto& f : model.forces) {
     const Coupling& c = f.controller->coupling();

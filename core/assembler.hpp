@@ -11,7 +11,12 @@ namespace strand {
 
 class Assembler {
  public:
+  /// The pattern and the coloring; the value slots only with map_slots().
   Assembler(const Model& model, const DofMap& dofs);
+  /// Maps every element's and controller's local entries to value slots of pattern() (before
+  /// take_pattern). A System that assembles straight into a band computes positions instead,
+  /// and never calls it.
+  void map_slots(const Model& model, const DofMap& dofs);
 
   /// A compressed matrix with the full pattern and zero values.
   const SparseMatrix& pattern() const { return pattern_; }
@@ -21,12 +26,13 @@ class Assembler {
     into.swap(pattern_);
     SparseMatrix().swap(pattern_);
   }
-  /// Value slots of element e of set s: column-major n×n, -1 where a row or column is fixed.
+  /// Value slots of element e of set s (after map_slots): column-major n×n, -1 where a row or
+  /// column is fixed.
   std::span<const int> element_slots(std::size_t set, std::size_t e) const {
     const std::size_t n2 = element_block_[set];
     return {element_slots_[set].data() + e * n2, n2};
   }
-  /// Value slots of force provider c: column-major acts×senses, -1 where fixed.
+  /// Value slots of force provider c (after map_slots): column-major acts×senses, -1 where fixed.
   std::span<const int> force_slots(std::size_t c) const { return force_slots_[c]; }
 
   /// The elements of set s in assembly order, grouped by color and, within a color, into

@@ -29,8 +29,34 @@ System::System(Model& model, const std::string& solver, int threads)
 #else
   threads_ = 1;  // built without OpenMP: the colored order is kept, on one thread
 #endif
-  mass_ = assembler_.pattern();
-  assembler_.take_pattern(jacobian_);
+  // The banded solver (asked for, or "auto" on a narrow band) is analysed here: without a
+  // border, its band takes the Newton matrix as it is assembled (assembles_in_band()), and the
+  // pattern then serves the mass matrix alone.
+  solver_ = make_linear_solver(solver, assembler_.pattern(), false);
+  if (auto* banded = dynamic_cast<BandedLuSolver*>(solver_.get())) {
+    banded->analyze(assembler_.pattern());
+    analyzed_ = true;
+    if (banded->band_assembly_possible()) {
+      band_solver_ = banded;
+      band_ = banded->band_values();
+      band_stride_ = static_cast<std::ptrdiff_t>(banded->band_stride());
+      band_diagonal_ = banded->band_diagonal();
+    }
+  }
+  if (band_solver_ != nullptr) {
+    // Positions in the band are computed: no slots; the mass matrix is a band too, assembled
+    // after the pattern is freed.
+    SparseMatrix analysed;
+    assembler_.take_pattern(analysed);
+    SparseMatrix().swap(analysed);
+    const Bandwidth band = band_solver_->bandwidth();
+    mass_width_ = band.lower + band.upper + 1;
+    mass_band_.assign(static_cast<std::size_t>(mass_width_) * static_cast<std::size_t>(size()), 0.0);
+  } else {
+    assembler_.map_slots(model_, dofs_);
+    mass_ = assembler_.pattern();
+    assembler_.take_pattern(jacobian_);
+  }
   for (const auto& set : model_.element_sets) {
     const std::size_t n = set.dofs_per_element;
     ElementScratch s;
@@ -62,12 +88,11 @@ System::System(Model& model, const std::string& solver, int threads)
   }
   force_magnitude_ = Vector::Zero(size());
   force_roundoff_ = Vector::Zero(size());
-  eliminated_d_.assign(model_.dof_count(), 0.0);
-  eliminated_v_.assign(model_.dof_count(), 0.0);
-  eliminated_a_.assign(model_.dof_count(), 0.0);
+  prescribed_of_dof_.assign(model_.dof_count(), -1);
+  for (std::size_t i = 0; i < model_.prescribed.size(); ++i) prescribed_of_dof_[model_.prescribed[i].dof] = static_cast<int>(i);
+  for (auto* values : {&eliminated_d_, &eliminated_v_, &eliminated_a_, &eliminated_d0_, &eliminated_d1_})
+    values->assign(model_.prescribed.size(), 0.0);
   prescribed_accel_ = Vector::Zero(static_cast<Eigen::Index>(model_.prescribed.size()));
-  eliminated_d0_.assign(model_.dof_count(), 0.0);
-  eliminated_d1_.assign(model_.dof_count(), 0.0);
   dof_axis_.resize(model_.dof_count());
   for (DofId d = 0; d < model_.dof_count(); ++d) {
     const std::string& name = model_.dof_name(d);
@@ -75,7 +100,6 @@ System::System(Model& model, const std::string& solver, int threads)
   }
   rotation_equation_.resize(size());
   for (int e = 0; e < size(); ++e) rotation_equation_[e] = dof_axis_[dofs_.dof(e)] == 2;
-  solver_ = make_linear_solver(solver, jacobian_, false);
   thread_scratch_.assign(static_cast<std::size_t>(threads_ - 1), element_scratch_);
   for (const auto& set : model_.element_sets) {
     std::vector<double> sizes(set.elements.size(), 0.0);
@@ -100,9 +124,9 @@ void System::set_time(double t) {
   for (std::size_t i = 0; i < model_.prescribed.size(); ++i) {
     const auto& p = model_.prescribed[i];
     const TimeValue x = p.motion->evaluate(t);
-    eliminated_d_[p.dof] = x.value;
-    eliminated_v_[p.dof] = x.rate;
-    eliminated_a_[p.dof] = x.accel;
+    eliminated_d_[i] = x.value;
+    eliminated_v_[i] = x.rate;
+    eliminated_a_[i] = x.accel;
     prescribed_accel_[static_cast<Eigen::Index>(i)] = x.accel;
   }
 }
@@ -123,11 +147,21 @@ void System::assemble_mass() {
     const std::size_t n = set.dofs_per_element;
     for (std::size_t e = 0; e < set.elements.size(); ++e) {
       set.elements[e]->mass(scratch.m);
-      const auto slots = assembler_.element_slots(s, e);
-      for (std::size_t i = 0; i < slots.size(); ++i)
-        if (slots[i] >= 0) values[slots[i]] += scratch.m[i];
-      if (model_.prescribed.empty()) continue;
       const auto dofs = set.element_dofs(e);
+      if (band_solver_ != nullptr) {
+        const std::ptrdiff_t upper = band_solver_->bandwidth().upper;
+        for (std::size_t a = 0; a < n; ++a) scratch.eq[a] = dofs_.equation(dofs[a]);
+        for (std::size_t b = 0; b < n; ++b)
+          for (std::size_t a = 0; a < n; ++a)
+            if (scratch.eq[a] >= 0 && scratch.eq[b] >= 0)
+              mass_band_[static_cast<std::size_t>(scratch.eq[b] * mass_width_ + upper + scratch.eq[a] - scratch.eq[b])] +=
+                  scratch.m[b * n + a];
+      } else {
+        const auto slots = assembler_.element_slots(s, e);
+        for (std::size_t i = 0; i < slots.size(); ++i)
+          if (slots[i] >= 0) values[slots[i]] += scratch.m[i];
+      }
+      if (model_.prescribed.empty()) continue;
       for (std::size_t b = 0; b < n; ++b) {
         const int column = prescribed_index[dofs[b]];
         if (column < 0) continue;
@@ -166,6 +200,24 @@ void System::build_full_mass() {
 }
 
 void System::start_jacobian(double mass) {
+  if (band_solver_ != nullptr) {
+    // Column by column, so that each column's zeros and mass entries are written while in cache.
+    // Each band column: the fill rows zero, then the mass column's band scaled (the same rows:
+    // the mass band is the Newton band without its fill rows).
+    const int columns = size();
+    const std::ptrdiff_t fill = band_stride_ - mass_width_;
+    const double* m = mass_band_.data();
+#pragma omp parallel for num_threads(threads_) if (threads_ > 1 && columns > 16384) schedule(static)
+    for (int j = 0; j < columns; ++j) {
+      double* column = band_ + static_cast<std::ptrdiff_t>(j) * band_stride_;
+      const double* mass_column = m + static_cast<std::ptrdiff_t>(j) * mass_width_;
+      for (std::ptrdiff_t r = 0; r < fill; ++r) column[r] = 0.0;
+      for (std::ptrdiff_t r = 0; r < mass_width_; ++r) column[fill + r] = mass * mass_column[r];
+    }
+    band_assembled_ = true;
+    band_factored_ = false;
+    return;
+  }
   double* values = jacobian_.valuePtr();
   const double* m = mass_.valuePtr();
   const Eigen::Index count = jacobian_.nonZeros();
@@ -199,8 +251,8 @@ void System::add_element(std::size_t s, std::size_t e, ElementScratch& x, const 
   for (std::size_t a = 0; a < n; ++a) {
     const DofId dof = element_dofs[a];
     const int eq = x.eq[a] = dofs_.equation(dof);
-    x.d[a] = eq >= 0 ? d[eq] : eliminated_d_[dof];
-    x.v[a] = eq >= 0 ? v[eq] : eliminated_v_[dof];
+    x.d[a] = eq >= 0 ? d[eq] : eliminated(eliminated_d_, dof);
+    x.v[a] = eq >= 0 ? v[eq] : eliminated(eliminated_v_, dof);
   }
   ElementEvaluation eval{x.d, x.v, x.p, {}, {}};
   if (coefficients) {
@@ -216,15 +268,37 @@ void System::add_element(std::size_t s, std::size_t e, ElementScratch& x, const 
   }
   if (!coefficients) return;
   add_stiffness_magnitude(s, e, x.eq, x.k);
+  add_element_matrix(s, e, x.eq, x.k.data(), set.velocity_dependent ? x.c.data() : nullptr, coefficients->stiffness,
+                     coefficients->damping);
+}
+
+void System::add_element_matrix(std::size_t s, std::size_t e, std::span<const int> eq, const double* k, const double* c,
+                                double stiffness, double damping) {
+  const std::size_t n = eq.size();
+  if (band_solver_ != nullptr) {
+    for (std::size_t b = 0; b < n; ++b) {
+      if (eq[b] < 0) continue;
+      double* entry = band_ + band_offset(0, eq[b]);  // entry[i] = J(i, eq[b])
+      const double* kb = k + b * n;
+      if (c != nullptr) {
+        const double* cb = c + b * n;
+        for (std::size_t a = 0; a < n; ++a)
+          if (eq[a] >= 0) entry[eq[a]] += stiffness * kb[a] + damping * cb[a];
+      } else {
+        for (std::size_t a = 0; a < n; ++a)
+          if (eq[a] >= 0) entry[eq[a]] += stiffness * kb[a];
+      }
+    }
+    return;
+  }
   double* values = jacobian_.valuePtr();
   const auto slots = assembler_.element_slots(s, e);
-  const double stiffness = coefficients->stiffness, damping = coefficients->damping;
-  if (set.velocity_dependent) {
+  if (c != nullptr) {
     for (std::size_t i = 0; i < n * n; ++i)
-      if (slots[i] >= 0) values[slots[i]] += stiffness * x.k[i] + damping * x.c[i];
+      if (slots[i] >= 0) values[slots[i]] += stiffness * k[i] + damping * c[i];
   } else {
     for (std::size_t i = 0; i < n * n; ++i)
-      if (slots[i] >= 0) values[slots[i]] += stiffness * x.k[i];
+      if (slots[i] >= 0) values[slots[i]] += stiffness * k[i];
   }
 }
 
@@ -325,8 +399,8 @@ void System::gather(std::size_t c, const Vector& d, const Vector& v, ForceScratc
   const auto& senses = model_.forces[c].controller->coupling().senses;
   for (std::size_t j = 0; j < s.senses_eq.size(); ++j) {
     const int eq = s.senses_eq[j];
-    s.d[j] = eq >= 0 ? d[eq] : eliminated_d_[senses[j]];
-    s.v[j] = eq >= 0 ? v[eq] : eliminated_v_[senses[j]];
+    s.d[j] = eq >= 0 ? d[eq] : eliminated(eliminated_d_, senses[j]);
+    s.v[j] = eq >= 0 ? v[eq] : eliminated(eliminated_v_, senses[j]);
   }
 }
 
@@ -347,6 +421,17 @@ void System::add_force_provider(std::size_t c, double t, const Vector& d, const 
     force_magnitude_[eq] += std::abs(s.f[a]);
   }
   if (!coefficients) return;
+  if (band_solver_ != nullptr) {
+    const std::size_t acts = s.acts_eq.size();
+    for (std::size_t b = 0; b < s.senses_eq.size(); ++b)
+      for (std::size_t a = 0; a < acts; ++a) {
+        const int row = s.acts_eq[a], column = s.senses_eq[b];
+        if (row >= 0 && column >= 0)
+          band_[band_offset(row, column)] -=
+              coefficients->stiffness * s.df_dd[b * acts + a] + coefficients->damping * s.df_dv[b * acts + a];
+      }
+    return;
+  }
   double* values = jacobian_.valuePtr();
   const auto slots = assembler_.force_slots(c);
   for (std::size_t i = 0; i < slots.size(); ++i)
@@ -354,7 +439,60 @@ void System::add_force_provider(std::size_t c, double t, const Vector& d, const 
       values[slots[i]] -= coefficients->stiffness * s.df_dd[i] + coefficients->damping * s.df_dv[i];
 }
 
+SparseMatrix System::band_to_compressed(const double* band, std::ptrdiff_t stride, std::ptrdiff_t diagonal) const {
+  const int n = size();
+  const Bandwidth width = band_solver_->bandwidth();
+  SparseMatrix out(n, n);
+  out.reserve(Eigen::VectorXi::Constant(n, width.lower + width.upper + 1));
+  for (int j = 0; j < n; ++j)
+    for (int i = std::max(0, j - width.upper); i <= std::min(n - 1, j + width.lower); ++i)
+      out.insert(i, j) = band[static_cast<std::ptrdiff_t>(j) * stride + diagonal + i - j];
+  out.makeCompressed();
+  return out;
+}
+
+const SparseMatrix& System::jacobian() const {
+  if (band_solver_ == nullptr) return jacobian_;
+  if (!band_assembled_)
+    throw Error("System::jacobian(): the band holds no assembled Newton matrix (none was assembled yet, or "
+                "factorize() has overwritten it with its factors)");
+  band_copy_ = band_to_compressed(band_, band_stride_, band_diagonal_);
+  return band_copy_;
+}
+
+const SparseMatrix& System::mass_matrix() const {
+  if (band_solver_ == nullptr) return mass_;
+  if (mass_copy_.rows() != size()) mass_copy_ = band_to_compressed(mass_band_.data(), mass_width_, band_solver_->bandwidth().upper);
+  return mass_copy_;
+}
+
+void System::subtract_mass_times(const Vector& a, Vector& r) const {
+  if (band_solver_ == nullptr) {
+    r.noalias() -= mass_ * a;
+    return;
+  }
+  // Column by column, as the compressed product: r_i −= M_ij a_j, rows within the matrix.
+  const int n = size();
+  const std::ptrdiff_t upper = band_solver_->bandwidth().upper;
+  for (int j = 0; j < n; ++j) {
+    const double aj = a[j];
+    const double* column = mass_band_.data() + static_cast<std::ptrdiff_t>(j) * mass_width_;  // column[t] = M(j − upper + t, j)
+    const std::ptrdiff_t first = std::max<std::ptrdiff_t>(0, upper - j);
+    const std::ptrdiff_t last = std::min<std::ptrdiff_t>(mass_width_, n - j + upper);
+    double* target = r.data() + (j - upper);
+    for (std::ptrdiff_t t = first; t < last; ++t) target[t] -= column[t] * aj;
+  }
+}
+
 bool System::factorize() {
+  if (band_solver_ != nullptr) {
+    if (!band_assembled_)
+      throw Error("System::factorize(): no Newton matrix was assembled since the last factorization (evaluate() "
+                  "with coefficients first)");
+    band_assembled_ = false;
+    band_factored_ = band_solver_->factorize_assembled();
+    return band_factored_;
+  }
   if (!analyzed_) {
     solver_->analyze(jacobian_);
     analyzed_ = true;
@@ -362,7 +500,21 @@ bool System::factorize() {
   return solver_->factorize(jacobian_);
 }
 
+void System::solve(const Vector& b, Vector& x) {
+  if (band_solver_ != nullptr && !band_factored_)
+    throw Error("System::solve(): the band holds no factorization: an evaluate() with coefficients has overwritten it "
+                "since the last successful factorize() (with band assembly the Newton matrix and its factors share "
+                "the band; see System::assembles_in_band)");
+  solver_->solve(b, x);
+}
+
 bool System::solve_mass(const Vector& b, Vector& x) {
+  if (band_solver_ != nullptr) {  // M in the Newton matrix's band: no second band for the start
+    start_jacobian(1.0);
+    if (!factorize()) return false;
+    solve(b, x);
+    return true;
+  }
   // Needed once per start (the initial accelerations): factored here and released, so that
   // its factors do not add to the memory of the Newton matrix's for the whole run.
   auto solver = make_linear_solver("auto", mass_, true);
@@ -423,12 +575,12 @@ void System::set_step_motions(double t0, double t1) {
   for (std::size_t i = 0; i < model_.prescribed.size(); ++i) {
     const auto& p = model_.prescribed[i];
     const TimeValue x0 = p.motion->evaluate(t0), x1 = p.motion->evaluate(t1);
-    eliminated_d0_[p.dof] = x0.value;
-    eliminated_d1_[p.dof] = x1.value;
-    eliminated_d_[p.dof] = 0.5 * (x0.value + x1.value);
-    eliminated_v_[p.dof] = (x1.value - x0.value) / dt;
-    eliminated_a_[p.dof] = (x1.rate - x0.rate) / dt;
-    prescribed_accel_[static_cast<Eigen::Index>(i)] = eliminated_a_[p.dof];
+    eliminated_d0_[i] = x0.value;
+    eliminated_d1_[i] = x1.value;
+    eliminated_d_[i] = 0.5 * (x0.value + x1.value);
+    eliminated_v_[i] = (x1.value - x0.value) / dt;
+    eliminated_a_[i] = (x1.rate - x0.rate) / dt;
+    prescribed_accel_[static_cast<Eigen::Index>(i)] = eliminated_a_[i];
   }
   time_ = std::numeric_limits<double>::quiet_NaN();
 }
@@ -439,10 +591,9 @@ void System::evaluate_algorithmic(double t0, double t1, const Vector& d0, const 
   set_step_motions(t0, t1);
   force.setZero(size());
   force_magnitude_.setZero();
-  double* values = jacobian_.valuePtr();
   if (coefficients) {
     force_roundoff_.setZero();
-    std::fill(values, values + jacobian_.nonZeros(), 0.0);
+    start_jacobian(0.0);
   }
 
   for (std::size_t s = 0; s < model_.element_sets.size(); ++s) {
@@ -454,8 +605,8 @@ void System::evaluate_algorithmic(double t0, double t1, const Vector& d0, const 
       for (std::size_t a = 0; a < n; ++a) {
         const DofId dof = element_dofs[a];
         const int eq = x.eq[a] = dofs_.equation(dof);
-        x.d[a] = eq >= 0 ? d0[eq] : eliminated_d0_[dof];
-        x.d_end[a] = eq >= 0 ? d1[eq] : eliminated_d1_[dof];
+        x.d[a] = eq >= 0 ? d0[eq] : eliminated(eliminated_d0_, dof);
+        x.d_end[a] = eq >= 0 ? d1[eq] : eliminated(eliminated_d1_, dof);
       }
       conserving_[s][e]->algorithmic_force(x.d, x.d_end, x.p, coefficients ? std::span<double>(x.k) : std::span<double>());
       for (std::size_t a = 0; a < n; ++a) {
@@ -466,9 +617,7 @@ void System::evaluate_algorithmic(double t0, double t1, const Vector& d0, const 
       }
       if (!coefficients) continue;
       add_stiffness_magnitude(s, e, x.eq, x.k);
-      const auto slots = assembler_.element_slots(s, e);
-      for (std::size_t i = 0; i < n * n; ++i)
-        if (slots[i] >= 0) values[slots[i]] += coefficients->stiffness * x.k[i];
+      add_element_matrix(s, e, x.eq, x.k.data(), nullptr, coefficients->stiffness, 0.0);
     }
   }
   // Controllers and loads at the midpoint: ∂F_m/∂d1 = ½ ∂F/∂d + (1/Δt) ∂F/∂v.
@@ -482,13 +631,22 @@ void System::evaluate_algorithmic(double t0, double t1, const Vector& d0, const 
   add_prescribed_inertia(force);
   if (coefficients && coefficients->mass != 0.0) {
     // mass·M D: column j scaled by ∂Δq_j/∂d1_j (1 + tan²(Δθ/2) for rotations).
-    const double* m = mass_.valuePtr();
+    // The compressed Newton matrix has the mass matrix's pattern: the same value index; the
+    // band the mass band's rows below its fill rows.
     for (int j = 0; j < size(); ++j) {
       double scale = coefficients->mass;
       if (rotation_equation_[j]) {
         const double t = std::tan(0.5 * (d1[j] - d0[j]));
         scale *= 1.0 + t * t;
       }
+      if (band_solver_ != nullptr) {
+        double* column = band_ + static_cast<std::ptrdiff_t>(j) * band_stride_ + (band_stride_ - mass_width_);
+        const double* mass_column = mass_band_.data() + static_cast<std::ptrdiff_t>(j) * mass_width_;
+        for (std::ptrdiff_t r = 0; r < mass_width_; ++r) column[r] += scale * mass_column[r];
+        continue;
+      }
+      const double* m = mass_.valuePtr();
+      double* values = jacobian_.valuePtr();
       for (int i = mass_.outerIndexPtr()[j]; i < mass_.outerIndexPtr()[j + 1]; ++i) values[i] += scale * m[i];
     }
   }

@@ -11,6 +11,7 @@
 #include "core/assembler.hpp"
 #include "core/conserving_element.hpp"
 #include "core/integrator.hpp"
+#include "core/linalg/banded_lu_solver.hpp"
 #include "core/linalg/linear_solver.hpp"
 #include "core/model.hpp"
 
@@ -34,8 +35,12 @@ class System {
   int size() const { return dofs_.equation_count(); }
   const Model& model() const { return model_; }
   const DofMap& dofs() const { return dofs_; }
-  /// The constant mass matrix (equation space).
-  const SparseMatrix& mass_matrix() const { return mass_; }
+  /// The constant mass matrix (equation space). With band assembly the System keeps it as a
+  /// band, and this is a copy made on first use (every band entry stored, zeros included), for
+  /// analyses and tests; integrators use subtract_mass_times().
+  const SparseMatrix& mass_matrix() const;
+  /// r −= M a.
+  void subtract_mass_times(const Vector& a, Vector& r) const;
 
   /// force = F(t, d, v) − P(d, v). With coefficients, also assembles jacobian().
   void evaluate(double t, const Vector& d, const Vector& v, Vector& force,
@@ -50,11 +55,23 @@ class System {
   /// √n with the number of equations). Newton uses it to tell a residual it cannot reduce.
   double force_roundoff() const { return force_roundoff_norm_; }
 
-  const SparseMatrix& jacobian() const { return jacobian_; }
-  /// Numeric factorization of jacobian(); false when singular.
+  /// The Newton matrix of the last evaluate() with coefficients. When the System assembles
+  /// straight into the banded solver's band (assembles_in_band()), this is a copy of the band
+  /// made on each call, every band entry stored (zeros included), for analyses and tests; it
+  /// throws strand::Error once factorize() has overwritten the band with its factors.
+  const SparseMatrix& jacobian() const;
+  /// True when the Newton matrix is assembled in the banded solver's band, not in a compressed
+  /// matrix: the solver is "banded" (asked for, or chosen by "auto") and the pattern has no
+  /// border equations. Saves the compressed matrix, its slot map and the copy into the band.
+  bool assembles_in_band() const { return band_solver_ != nullptr; }
+  /// Numeric factorization of jacobian(); false when singular. With band assembly, each
+  /// factorization needs an evaluate() with coefficients before it (Error otherwise).
   bool factorize();
-  /// x = J⁻¹ b with the last factorization.
-  void solve(const Vector& b, Vector& x) { solver_->solve(b, x); }
+  /// x = J⁻¹ b with the last factorization. With band assembly the Newton matrix and its factors
+  /// share the band: an evaluate() with coefficients after factorize() overwrites the factors,
+  /// and solve() then throws strand::Error (an integrator that solves with the old factors after
+  /// a new evaluation, as a natural-monotonicity line search does, evaluates without them).
+  void solve(const Vector& b, Vector& x);
   /// Solves M x = b (initial accelerations); false when M is singular.
   bool solve_mass(const Vector& b, Vector& x);
   const LinearSolver& solver() const { return *solver_; }
@@ -68,7 +85,7 @@ class System {
   double dof_value(const Vector& eq_values, DofId dof, int derivative = 0) const {
     const int e = dofs_.equation(dof);
     if (e >= 0) return eq_values[e];
-    return derivative == 0 ? eliminated_d_[dof] : derivative == 1 ? eliminated_v_[dof] : eliminated_a_[dof];
+    return eliminated(derivative == 0 ? eliminated_d_ : derivative == 1 ? eliminated_v_ : eliminated_a_, dof);
   }
 
   // --- energy–momentum stepping: every element a ConservingElement ------------------------
@@ -155,7 +172,14 @@ class System {
   SparseMatrix mass_;
   // Eliminated DOFs: values at the current time (zero unless prescribed), and the mass
   // coupling of free rows to prescribed columns, for the inertia −M_fp a_p(t).
+  // (Per prescribed motion, in model order: prescribed_of_dof_ maps a DOF to its motion, −1 when
+  // it has none; a fixed DOF's value is zero.)
   std::vector<double> eliminated_d_, eliminated_v_, eliminated_a_;
+  std::vector<int> prescribed_of_dof_;
+  double eliminated(const std::vector<double>& values, DofId dof) const {
+    const int p = prescribed_of_dof_[static_cast<std::size_t>(dof)];
+    return p < 0 ? 0.0 : values[static_cast<std::size_t>(p)];
+  }
   SparseMatrix prescribed_mass_;  // equations × prescribed motions
   Vector prescribed_accel_;
   double time_ = 0.0;
@@ -189,6 +213,28 @@ class System {
   double force_roundoff_norm_ = 0.0;
   std::vector<double> norm_chunks_;  // norm()'s partial sums, sized on first use
   void build_full_mass();
+  // Band assembly (assembles_in_band()): the solver whose band takes the matrix, the band's
+  // layout, whether it holds an assembled matrix not yet factored, and jacobian()'s copy.
+  BandedLuSolver* band_solver_ = nullptr;
+  double* band_ = nullptr;
+  std::ptrdiff_t band_stride_ = 0, band_diagonal_ = 0;
+  bool band_assembled_ = false;
+  bool band_factored_ = false;  // the band holds the last factorization's factors
+  mutable SparseMatrix band_copy_;
+  // Band assembly: the mass matrix as a band without the fill rows, entry (i, j) at
+  // mass_band_[j·mass_width_ + upper + i − j], mass_width_ = lower + upper + 1 (the solver's
+  // bandwidths); mass_matrix()'s copy, made on first use.
+  std::vector<double> mass_band_;
+  std::ptrdiff_t mass_width_ = 0;
+  mutable SparseMatrix mass_copy_;
+  /// The band's copy in compressed form: every entry of the band within the matrix.
+  SparseMatrix band_to_compressed(const double* band, std::ptrdiff_t stride, std::ptrdiff_t diagonal) const;
+  /// Position of entry (i, j) in band_.
+  std::ptrdiff_t band_offset(int i, int j) const { return static_cast<std::ptrdiff_t>(j) * (band_stride_ - 1) + band_diagonal_ + i; }
+  /// Adds stiffness·k + damping·c (c may be null) of element e of set s, whose equations are eq,
+  /// to the Newton matrix (the band, or the compressed matrix through the element's slots).
+  void add_element_matrix(std::size_t s, std::size_t e, std::span<const int> eq, const double* k, const double* c,
+                          double stiffness, double damping);
 };
 
 }  // namespace strand

@@ -24,14 +24,13 @@ namespace {
 // dense would win up to n ~ 9-12.
 constexpr int kDenseThreshold = 1;
 
-// "auto" picks the banded LU when its storage, (2 kl + ku + 1) per column, is at most this
-// many times the pattern's nonzeros.
+// "auto" picks the banded LU when its storage, (2 kl + ku + 1) per column plus three columns
+// per border equation (band_structure_of), is at most this many times the pattern's nonzeros.
 constexpr double kBandedStorageRatio = 3.0;
 
 bool prefer_banded(const SparseMatrix& pattern) {
-  const Bandwidth band = bandwidth_of(pattern);
-  const double band_entries = (2.0 * band.lower + band.upper + 1.0) * static_cast<double>(pattern.rows());
-  return band_entries <= kBandedStorageRatio * static_cast<double>(pattern.nonZeros());
+  const BandStructure structure = band_structure_of(pattern);
+  return structure.storage(static_cast<int>(pattern.rows())) <= kBandedStorageRatio * static_cast<double>(pattern.nonZeros());
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ double EnergyMomentumIntegrator::residual(System& system, const State& start, do
   system.algorithmic_increment(start.d, d_, dq_);
   w_ = (2.0 / (dt * dt)) * (dq_ - dt * start.v);
   r_ = f_;
-  r_.noalias() -= system.mass_matrix() * w_;
+  system.subtract_mass_times(w_, r_);
   return r_.norm();
 }
 

@@ -72,7 +72,7 @@ StepReport GeneralizedAlphaIntegrator::step_interpolated_state(System& system, S
     a_mid_ = (1.0 - c.alpha_m) * a_ + c.alpha_m * state.a;
     system.evaluate(t_mid, d_mid_, v_mid_, f_, &coefficients);
     r_ = f_;
-    r_.noalias() -= system.mass_matrix() * a_mid_;
+    system.subtract_mass_times(a_mid_, r_);
     return r_.norm();
   };
   const auto move = [&](double length) {  // a += λΔa, d += λβΔt²Δa, v += λγΔtΔa
@@ -115,7 +115,7 @@ StepReport GeneralizedAlphaIntegrator::step_end_of_step(System& system, State& s
   const auto residual = [&] {
     system.evaluate(t1, d_, v_, f_, &coefficients);
     r_ = f_;
-    r_.noalias() -= system.mass_matrix() * x_ddot_;
+    system.subtract_mass_times(x_ddot_, r_);
     return r_.norm();
   };
   const auto move = [&](double length) {  // ẍ += λΔ, a += λcΔ, d += λβΔt²cΔ, v += λγΔtcΔ

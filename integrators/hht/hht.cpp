@@ -50,7 +50,7 @@ const Vector& HhtIntegrator::force_of(System& system, const State& state) {
 double HhtIntegrator::residual(System& system, double t, const MatrixCoefficients& coefficients, const Vector& force_n) {
   system.evaluate(t, d_, v_, f_, &coefficients);
   r_ = (1.0 + s_.alpha) * f_ - s_.alpha * force_n;
-  r_.noalias() -= system.mass_matrix() * a_;
+  system.subtract_mass_times(a_, r_);
   return r_.norm();
 }
 

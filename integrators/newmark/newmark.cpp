@@ -7,15 +7,17 @@ namespace strand::newmark {
 StepReport NewmarkIntegrator::start(System& system, State& state) {
   StepReport report;
   const int n = system.size();
-  for (Vector* w : {&d_, &v_, &a_, &f_, &r_, &da_, &a_before_}) w->setZero(n);
+  for (Vector* w : {&d_, &v_, &a_, &r_, &da_}) w->setZero(n);
+  // a_{n−1} only for the two-step predictor (a large model keeps a vector less otherwise).
+  if (s_.predictor == Predictor::two_step) a_before_.setZero(n);
   has_before_ = false;
   // Consistent initial acceleration: M a0 = F(0, d0, v0) − P(d0, v0).
-  system.evaluate(state.t, state.d, state.v, f_);
-  if (!f_.allFinite()) {
+  system.evaluate(state.t, state.d, state.v, r_);
+  if (!r_.allFinite()) {
     report.message = "the initial forces are not finite (NaN or infinity)";
     return report;
   }
-  if (!system.solve_mass(f_, state.a)) {
+  if (!system.solve_mass(r_, state.a)) {
     report.message = "the mass matrix is singular: every free DOF needs mass for the initial acceleration";
     return report;
   }
@@ -25,9 +27,8 @@ StepReport NewmarkIntegrator::start(System& system, State& state) {
 
 // r = F − P − M a at the current iterate; returns ||r||.
 double NewmarkIntegrator::residual(System& system, double t, const MatrixCoefficients* coefficients) {
-  system.evaluate(t, d_, v_, f_, coefficients);
-  r_ = f_;
-  r_.noalias() -= system.mass_matrix() * a_;
+  system.evaluate(t, d_, v_, r_, coefficients);
+  system.subtract_mass_times(a_, r_);
   return r_.norm();
 }
 
@@ -60,14 +61,15 @@ StepReport NewmarkIntegrator::step(System& system, State& state, double dt) {
   state.t = t1;
   state.d = d_;
   state.v = v_;
-  a_before_ = state.a;
+  if (s_.predictor == Predictor::two_step) a_before_ = state.a;
   has_before_ = true;
   state.a = a_;
   return report;
 }
 
 std::vector<double> NewmarkIntegrator::save_state() const {
-  return SavedVectors().scalar(has_before_ ? 1.0 : 0.0).vector(a_before_).values;
+  const Vector none = a_before_.size() == a_.size() ? Vector() : Vector::Zero(a_.size());  // not kept: zeros
+  return SavedVectors().scalar(has_before_ ? 1.0 : 0.0).vector(none.size() > 0 ? none : a_before_).values;
 }
 
 void NewmarkIntegrator::restore_state(std::span<const double> state) {

@@ -47,8 +47,8 @@ class NewmarkIntegrator final : public Integrator {
  private:
   double residual(System& system, double t, const MatrixCoefficients* coefficients);
   NewmarkSettings s_;
-  Vector d_, v_, a_, f_, r_, da_;  // iterates and work vectors, sized once
-  Vector a_before_;                 // a_{n−1}: the accelerations of the state before the last step
+  Vector d_, v_, a_, r_, da_;  // iterates and work vectors, sized once
+  Vector a_before_;             // a_{n−1} before the last step (two-step predictor only)
   bool has_before_ = false;         // false until a step was taken
 };
 

@@ -26,8 +26,8 @@ StepReport StaticIntegrator::start(System& system, State& state) {
   return report;
 }
 
-double StaticIntegrator::residual(System& system, double t) {
-  system.evaluate(t, d_, zero_, r_, &kStiffnessOnly);
+double StaticIntegrator::residual(System& system, double t, bool with_tangent) {
+  system.evaluate(t, d_, zero_, r_, with_tangent ? &kStiffnessOnly : nullptr);
   return r_.norm();
 }
 
@@ -40,17 +40,22 @@ bool StaticIntegrator::trial_accepted(System& system, double trial_norm, double 
 
 double StaticIntegrator::update(System& system, double t, double norm, bool search, StepReport& report) {
   const double correction_norm = dd_.norm();
+  // The natural-monotonicity test solves with the factors of J at the last iterate, so its
+  // trials are evaluated without the tangent (which, assembled into the banded solver's band,
+  // would overwrite those factors); the accepted iterate's tangent is assembled at the end.
+  const bool natural = search && s_.line_search_test != LineSearchTest::residual;
   double length = 1.0;
   d_ += dd_;
-  double trial = residual(system, t);
+  double trial = residual(system, t, !natural);
   if (!search) return trial;
   for (int cut = 0; cut < s_.max_line_search_cuts && !trial_accepted(system, trial, norm, correction_norm); ++cut) {
     const double back = 0.5 * length;  // retreat by half the current length
     d_ -= back * dd_;
     length -= back;
     ++report.line_search_cuts;
-    trial = residual(system, t);
+    trial = residual(system, t, !natural);
   }
+  if (natural) residual(system, t, true);  // the same residual, with the tangent for the next factorization
   return trial;
 }
 

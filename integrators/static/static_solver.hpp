@@ -53,7 +53,7 @@ class StaticIntegrator final : public Integrator {
 
  private:
   /// R = F(t, d_) − P(d_) into r_, and the tangent J; returns ||R||.
-  double residual(System& system, double t);
+  double residual(System& system, double t, bool with_tangent = true);
   /// d_ ← d_ + λ Δd, λ = 1 or, with search, from the line search; returns ||R|| there.
   double update(System& system, double t, double norm, bool search, StepReport& report);
   /// Whether the line search accepts the trial point just evaluated (see LineSearchTest).

@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <random>
+#include <string>
 
+#include "core/error.hpp"
+#include "core/linalg/banded_lu_solver.hpp"
 #include "core/system.hpp"
 
 namespace strand {
@@ -76,7 +79,10 @@ struct DenseReference {
   Matrix k, c, m;  // over all DOFs: K = ∂P/∂d − ∂F/∂d, C = ∂P/∂v − ∂F/∂v
 };
 
-void run_random_mesh(unsigned seed) {
+// solver: "klu" assembles a compressed matrix; "banded" assembles into the band when the
+// random mesh's pattern is a narrow band, else (a border) the compressed matrix too.
+// Returns whether the System assembled into the band.
+bool run_random_mesh(unsigned seed, const std::string& solver) {
   std::mt19937 rng(seed);
   std::uniform_int_distribution<int> pick(0, 1 << 30);
   Model model;
@@ -138,7 +144,7 @@ void run_random_mesh(unsigned seed) {
       }
   }
 
-  System system(model, "klu");
+  System system(model, solver);
   const DofMap& map = system.dofs();
   const int n = system.size();
   std::uniform_real_distribution<double> u(-1, 1);
@@ -161,15 +167,25 @@ void run_random_mesh(unsigned seed) {
       EXPECT_NEAR(m(r, c), ref.m(map.dof(r), map.dof(c)), 1e-12) << "seed " << seed;
     }
   }
-  // Assembling again reuses the same storage and gives the same values.
+  // Assembling again reuses the same storage (the compressed matrix's, or the band) and gives
+  // the same values.
   const double* values = system.jacobian().valuePtr();
   system.evaluate(0.0, d, v, force, &coef);
-  EXPECT_EQ(values, system.jacobian().valuePtr());
+  if (!system.assembles_in_band()) {
+    EXPECT_EQ(values, system.jacobian().valuePtr());
+  }
   EXPECT_TRUE((Matrix(system.jacobian()) - j).isZero(0.0));
+  return system.assembles_in_band();
 }
 
 TEST(Assembly, EqualsDenseReferenceOnRandomMeshes) {
-  for (unsigned seed = 1; seed <= 40; ++seed) run_random_mesh(seed);
+  for (unsigned seed = 1; seed <= 40; ++seed) run_random_mesh(seed, "klu");
+}
+
+TEST(Assembly, EqualsDenseReferenceOnRandomMeshesInTheBandedSolversStorage) {
+  int in_band = 0;
+  for (unsigned seed = 1; seed <= 40; ++seed) in_band += run_random_mesh(seed, "banded") ? 1 : 0;
+  EXPECT_GT(in_band, 10) << "most small random meshes have a narrow enough band";
 }
 
 }  // namespace
@@ -292,6 +308,72 @@ TEST(Assembly, ThreadCountChangesNoBitAboveOneThreadAndOnlyRoundOffAgainstOne) {
     }
     EXPECT_LT(worst, 1e-12 * largest);
   }
+}
+
+}  // namespace
+}  // namespace strand
+
+namespace strand {
+namespace {
+
+// Band assembly against the compressed matrix on a chain (a narrow band): the same forces and
+// matrix to the bit, on one thread and on two (a set of 3000 elements is assembled in parallel),
+// and the same solution as the banded solver factoring the compressed matrix.
+TEST(BandAssembly, GivesTheCompressedMatrixsValuesAndSolutionToTheBit) {
+  Model model = random_chain(3000, 5u, 0);
+  std::mt19937 rng(2u);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const MatrixCoefficients coef{0.7, 0.3, 1.9};
+  for (int threads : {1, 2}) {
+    SCOPED_TRACE("threads = " + std::to_string(threads));
+    System compressed(model, "klu", threads), band(model, "banded", threads);
+    ASSERT_FALSE(compressed.assembles_in_band());
+    ASSERT_TRUE(band.assembles_in_band());
+    const int n = band.size();
+    Vector d(n), v(n), force_compressed, force_band;
+    for (int i = 0; i < n; ++i) d[i] = u(rng), v[i] = u(rng);
+    compressed.evaluate(0.0, d, v, force_compressed, &coef);
+    band.evaluate(0.0, d, v, force_band, &coef);
+    EXPECT_TRUE(force_band == force_compressed);
+    EXPECT_EQ(band.force_roundoff(), compressed.force_roundoff());
+    const SparseMatrix difference = band.jacobian() - compressed.jacobian();
+    EXPECT_EQ(difference.cwiseAbs().sum(), 0.0);
+
+    BandedLuSolver reference;
+    reference.analyze(compressed.jacobian());
+    ASSERT_TRUE(reference.factorize(compressed.jacobian()));
+    ASSERT_TRUE(band.factorize());
+    const Vector b = Vector::LinSpaced(n, -1.0, 2.0);
+    Vector x_reference, x_band;
+    reference.solve(b, x_reference);
+    band.solve(b, x_band);
+    EXPECT_TRUE(x_band == x_reference);
+  }
+}
+
+// The band holds the matrix or its factors: what would read the wrong one is an error.
+TEST(BandAssembly, RefusesToFactorTwiceOrToSolveWithOverwrittenFactors) {
+  Model model = random_chain(50, 6u, 0);
+  System system(model, "banded");
+  ASSERT_TRUE(system.assembles_in_band());
+  const int n = system.size();
+  const Vector d = Vector::Constant(n, 0.1), v = Vector::Zero(n), b = Vector::Ones(n);
+  const MatrixCoefficients coef{1.0, 0.1, 0.01};
+  Vector force, x;
+  EXPECT_THROW(system.jacobian(), Error);  // nothing assembled yet
+  EXPECT_THROW(system.factorize(), Error);
+  system.evaluate(0.0, d, v, force, &coef);
+  EXPECT_NO_THROW(system.jacobian());
+  ASSERT_TRUE(system.factorize());
+  EXPECT_NO_THROW(system.solve(b, x));
+  EXPECT_THROW(system.jacobian(), Error);    // the band holds the factors now
+  EXPECT_THROW(system.factorize(), Error);   // and they are not a matrix to factor again
+  system.evaluate(0.0, d, v, force);         // forces alone leave the factors alone
+  EXPECT_NO_THROW(system.solve(b, x));
+  system.evaluate(0.0, d, v, force, &coef);  // a new matrix over the factors
+  EXPECT_THROW(system.solve(b, x), Error);
+  ASSERT_TRUE(system.factorize());
+  EXPECT_NO_THROW(system.solve(b, x));
 }
 
 }  // namespace

@@ -414,9 +414,88 @@ SparseMatrix chain_pattern(int nodes, bool tip_coupling) {
 TEST(MakeLinearSolver, AutoPicksBandedForChainsAndKluForWideBands) {
   EXPECT_EQ(make_linear_solver("auto", chain_pattern(11, false))->name(), "banded");
   EXPECT_EQ(make_linear_solver("auto", chain_pattern(10000, false))->name(), "banded");
-  EXPECT_EQ(make_linear_solver("auto", chain_pattern(11, true))->name(), "klu");
-  EXPECT_EQ(make_linear_solver("auto", chain_pattern(10000, true))->name(), "klu");
+  // The root rotation's coupling to the tip: one border equation, the rest a band.
+  EXPECT_EQ(make_linear_solver("auto", chain_pattern(11, true))->name(), "banded");
+  EXPECT_EQ(make_linear_solver("auto", chain_pattern(10000, true))->name(), "banded");
+  EXPECT_EQ(make_linear_solver("auto", random_unsymmetric_pattern(400, 3u))->name(), "klu");
   EXPECT_EQ(make_linear_solver("klu", chain_pattern(11, false))->name(), "klu");  // named: as asked
+}
+
+TEST(BandStructure, PutsTheEquationsThatReachFarIntoTheBorder) {
+  const BandStructure plain = band_structure_of(chain_pattern(11, false));
+  EXPECT_TRUE(plain.border.empty());
+  EXPECT_EQ(plain.band.lower, 5);
+  EXPECT_EQ(plain.band.upper, 5);
+  // Row 2 (the root rotation) reaches the tip's columns: it alone is the border, and the
+  // other equations keep the chain's band (5 on each side, one less where row 2 was skipped).
+  const BandStructure tip = band_structure_of(chain_pattern(11, true));
+  EXPECT_EQ(tip.border, std::vector<int>{2});
+  EXPECT_LE(tip.band.lower, 5);
+  EXPECT_LE(tip.band.upper, 5);
+  // Two far couplings in different rows and columns: two border equations.
+  Triplets triplets;
+  const int n = 300;
+  for (int i = 0; i < n; ++i)
+    for (int j = std::max(0, i - 2); j <= std::min(n - 1, i + 2); ++j) triplets.emplace_back(i, j, 1.0);
+  triplets.emplace_back(10, 250, 1.0);
+  triplets.emplace_back(280, 40, 1.0);
+  const BandStructure two = band_structure_of(from_triplets(n, triplets));
+  EXPECT_EQ(two.border.size(), 2u);
+  EXPECT_EQ(two.band.lower, 2);
+  EXPECT_EQ(two.band.upper, 2);
+}
+
+// A chain's matrix with the tip coupling of chain_pattern and random values, diagonally
+// dominant save for the 2×2 pivoting blocks of random_band_needing_pivots, whose border
+// equation sits inside the band: the block factorization against dense LU.
+TEST(BandedLuSolver, FactorsBorderedBandsLikeDenseLu) {
+  for (int nodes : {3, 11, 200}) {
+    SCOPED_TRACE("nodes = " + std::to_string(nodes));
+    SparseMatrix a = chain_pattern(nodes, true);
+    fill_diagonally_dominant(a, 4u + nodes);
+    for (int k = 0; k < a.outerSize(); ++k)  // weaken some diagonals so that rows interchange
+      if (k % 3 == 1) a.coeffRef(k, k) *= 1e-3;
+    BandedLuSolver banded;
+    banded.analyze(a);
+    if (nodes > 3) {  // at 9 equations the band is small anyway
+      EXPECT_EQ(banded.border(), std::vector<int>{2});
+    }
+    for (unsigned round = 0; round < 3; ++round) {
+      if (round > 0) fill_diagonally_dominant(a, 40u + round);
+      ASSERT_TRUE(banded.factorize(a));
+      EXPECT_FALSE(banded.used_fallback());
+      const Vector b = random_vector(static_cast<int>(a.rows()), 9u + round);
+      Vector x;
+      banded.solve(b, x);
+      const Vector reference = Matrix(a).partialPivLu().solve(b);
+      EXPECT_LT((x - reference).norm() / reference.norm(), 1e-11);
+      EXPECT_LT(relative_residual(a, x, b), 1e-12);
+    }
+  }
+}
+
+// A hinge held only by its border equation: A11 (the border removed) is singular, A is not.
+TEST(BandedLuSolver, FallsBackWhenOnlyTheBorderMakesTheMatrixRegular) {
+  const int n = 40;
+  Triplets triplets;
+  for (int i = 0; i < n; ++i) {
+    triplets.emplace_back(i, i, i == 1 ? 0.0 : 4.0);  // row 1 has no pivot of its own
+    if (i + 1 < n) {
+      triplets.emplace_back(i, i + 1, i == 0 || i == 1 ? 0.0 : 1.0);
+      triplets.emplace_back(i + 1, i, i == 0 || i == 1 ? 0.0 : 1.0);
+    }
+  }
+  triplets.emplace_back(1, n - 1, 1.0);  // row and column 1 reach far: the border
+  triplets.emplace_back(n - 1, 1, 1.0);
+  const SparseMatrix a = from_triplets(n, triplets);
+  BandedLuSolver banded;
+  banded.analyze(a);
+  ASSERT_EQ(banded.border().size(), 1u);
+  ASSERT_TRUE(banded.factorize(a));
+  const Vector b = random_vector(n, 3u);
+  Vector x;
+  banded.solve(b, x);
+  EXPECT_LT(relative_residual(a, x, b), 1e-12);
 }
 
 }  // namespace
