@@ -201,19 +201,19 @@ void System::build_full_mass() {
 
 void System::start_jacobian(double mass) {
   if (band_solver_ != nullptr) {
-    // Column by column, so that each column's zeros and mass entries are written while in cache.
-    // Each band column: the fill rows zero, then the mass column's band scaled (the same rows:
-    // the mass band is the Newton band without its fill rows).
     const int columns = size();
-    const std::ptrdiff_t fill = band_stride_ - mass_width_;
-    const double* m = mass_band_.data();
-#pragma omp parallel for num_threads(threads_) if (threads_ > 1 && columns > 16384) schedule(static)
-    for (int j = 0; j < columns; ++j) {
-      double* column = band_ + static_cast<std::ptrdiff_t>(j) * band_stride_;
-      const double* mass_column = m + static_cast<std::ptrdiff_t>(j) * mass_width_;
-      for (std::ptrdiff_t r = 0; r < fill; ++r) column[r] = 0.0;
-      for (std::ptrdiff_t r = 0; r < mass_width_; ++r) column[fill + r] = mass * mass_column[r];
+    band_start_mass_ = mass;
+    band_inertia_ = nullptr;
+    if (threads_ > 1 && columns > 16384) {
+      const int chunks = 4 * threads_;
+#pragma omp parallel for num_threads(threads_) schedule(static)
+      for (int c = 0; c < chunks; ++c)
+        start_band_columns(static_cast<int>(static_cast<long long>(columns) * c / chunks),
+                           static_cast<int>(static_cast<long long>(columns) * (c + 1) / chunks));
+    } else {
+      start_band_columns(0, columns);
     }
+    band_started_ = columns;
     band_assembled_ = true;
     band_factored_ = false;
     return;
@@ -227,6 +227,34 @@ void System::start_jacobian(double mass) {
   }
 #pragma omp parallel for num_threads(threads_) if (threads_ > 1 && count > 65536) schedule(static)
   for (Eigen::Index i = 0; i < count; ++i) values[i] = mass * m[i];
+}
+
+// Each band column: the fill rows zero, then the mass column's band scaled (the same rows: the
+// mass band is the Newton band without its fill rows); with band_inertia_ also r −= M(:, j) a_j,
+// as subtract_mass_times does it.
+void System::start_band_columns(int first, int last) {
+  const std::ptrdiff_t fill = band_stride_ - mass_width_;
+  const std::ptrdiff_t upper = mass_width_ - 1 - band_solver_->bandwidth().lower;
+  const double mass = band_start_mass_;
+  const int n = size();
+  for (int j = first; j < last; ++j) {
+    double* column = band_ + static_cast<std::ptrdiff_t>(j) * band_stride_;
+    const double* mass_column = mass_band_.data() + static_cast<std::ptrdiff_t>(j) * mass_width_;
+    for (std::ptrdiff_t r = 0; r < fill; ++r) column[r] = 0.0;
+    for (std::ptrdiff_t r = 0; r < mass_width_; ++r) column[fill + r] = mass * mass_column[r];
+    if (band_inertia_ == nullptr) continue;
+    const double aj = (*band_inertia_)[j];
+    const std::ptrdiff_t begin = std::max<std::ptrdiff_t>(0, upper - j);
+    const std::ptrdiff_t end = std::min<std::ptrdiff_t>(mass_width_, n - j + upper);
+    double* target = band_force_->data() + (j - upper);
+    for (std::ptrdiff_t t = begin; t < end; ++t) target[t] -= mass_column[t] * aj;
+  }
+}
+
+bool System::assembles_in_parallel() const {
+  if (threads_ == 1) return false;
+  return std::any_of(model_.element_sets.begin(), model_.element_sets.end(),
+                     [](const ElementSet& set) { return set.elements.size() >= kParallelMinElements; });
 }
 
 void System::add_stiffness_magnitude(std::size_t s, std::size_t e, std::span<const int> equations,
@@ -276,6 +304,29 @@ void System::add_element_matrix(std::size_t s, std::size_t e, std::span<const in
                                 double stiffness, double damping) {
   const std::size_t n = eq.size();
   if (band_solver_ != nullptr) {
+    bool contiguous = eq[0] >= 0;  // equations eq[0], eq[0] + 1, ...: a dense block of the band
+    int top = eq[0];
+    for (std::size_t a = 1; a < n; ++a) {
+      contiguous = contiguous && eq[a] == eq[0] + static_cast<int>(a);
+      top = std::max(top, eq[a]);
+    }
+    if (top >= band_started_) {  // columns this element is the first to reach
+      start_band_columns(band_started_, top + 1);
+      band_started_ = top + 1;
+    }
+    if (contiguous) {
+      for (std::size_t b = 0; b < n; ++b) {
+        double* entry = band_ + band_offset(eq[0], eq[0] + static_cast<int>(b));  // entry[a] = J(eq[0] + a, eq[0] + b)
+        const double* kb = k + b * n;
+        if (c != nullptr) {
+          const double* cb = c + b * n;
+          for (std::size_t a = 0; a < n; ++a) entry[a] += stiffness * kb[a] + damping * cb[a];
+        } else {
+          for (std::size_t a = 0; a < n; ++a) entry[a] += stiffness * kb[a];
+        }
+      }
+      return;
+    }
     for (std::size_t b = 0; b < n; ++b) {
       if (eq[b] < 0) continue;
       double* entry = band_ + band_offset(0, eq[b]);  // entry[i] = J(i, eq[b])
@@ -348,18 +399,36 @@ void System::add_element_set(std::size_t s, const Vector& d, const Vector& v, Ve
 }
 
 void System::evaluate(double t, const Vector& d, const Vector& v, Vector& force,
-                      const MatrixCoefficients* coefficients) {
+                      const MatrixCoefficients* coefficients, const Vector* accelerations) {
   set_time(t);
   if (force.size() != size()) force.resize(size());
   zero(force);
   zero(force_magnitude_);
+  bool inertia_taken = false;
   if (coefficients) {
     zero(force_roundoff_);
-    start_jacobian(coefficients->mass);
+    if (band_solver_ != nullptr && !assembles_in_parallel()) {
+      // Band columns started as the elements reach them (start_band_columns), the inertia with them.
+      band_start_mass_ = coefficients->mass;
+      band_started_ = 0;
+      band_inertia_ = accelerations;
+      band_force_ = &force;
+      band_assembled_ = true;
+      band_factored_ = false;
+      inertia_taken = accelerations != nullptr;
+    } else {
+      start_jacobian(coefficients->mass);
+    }
   }
   for (std::size_t s = 0; s < model_.element_sets.size(); ++s) add_element_set(s, d, v, force, coefficients);
+  if (band_solver_ != nullptr && coefficients && band_started_ < size()) {
+    start_band_columns(band_started_, size());  // columns no element reaches
+    band_started_ = size();
+  }
+  band_inertia_ = nullptr;
   for (std::size_t c = 0; c < model_.forces.size(); ++c) add_force_provider(c, t, d, v, force, coefficients);
   add_prescribed_inertia(force);
+  if (accelerations != nullptr && !inertia_taken) subtract_mass_times(*accelerations, force);
   force_magnitude_norm_ = norm(force_magnitude_);
   if (coefficients) force_roundoff_norm_ = norm(force_roundoff_);
 }
@@ -498,6 +567,20 @@ bool System::factorize() {
     analyzed_ = true;
   }
   return solver_->factorize(jacobian_);
+}
+
+bool System::factorize_and_solve(const Vector& b, Vector& x) {
+  if (band_solver_ == nullptr) {
+    if (!factorize()) return false;
+    solve(b, x);
+    return true;
+  }
+  if (!band_assembled_)
+    throw Error("System::factorize_and_solve(): no Newton matrix was assembled since the last factorization "
+                "(evaluate() with coefficients first)");
+  band_assembled_ = false;
+  band_factored_ = band_solver_->factorize_assembled(&b, &x);
+  return band_factored_;
 }
 
 void System::solve(const Vector& b, Vector& x) {

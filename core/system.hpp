@@ -42,9 +42,11 @@ class System {
   /// r −= M a.
   void subtract_mass_times(const Vector& a, Vector& r) const;
 
-  /// force = F(t, d, v) − P(d, v). With coefficients, also assembles jacobian().
+  /// force = F(t, d, v) − P(d, v), or with accelerations a: F − P − M a (a Newmark residual in
+  /// one pass: with band assembly the inertia is taken with the mass band as the band columns
+  /// are started). With coefficients, also assembles jacobian().
   void evaluate(double t, const Vector& d, const Vector& v, Vector& force,
-                const MatrixCoefficients* coefficients = nullptr);
+                const MatrixCoefficients* coefficients = nullptr, const Vector* accelerations = nullptr);
   /// A round-off yardstick for force: the norm of the sums of |contributions| per equation
   /// from the last evaluate(). A residual below ~1e-13 of it cannot be resolved further.
   double force_magnitude() const { return force_magnitude_norm_; }
@@ -72,6 +74,9 @@ class System {
   /// and solve() then throws strand::Error (an integrator that solves with the old factors after
   /// a new evaluation, as a natural-monotonicity line search does, evaluates without them).
   void solve(const Vector& b, Vector& x);
+  /// factorize() and then solve(b, x), in one pass over the band with band assembly (its
+  /// forward substitution runs with the elimination); x is unspecified when false.
+  bool factorize_and_solve(const Vector& b, Vector& x);
   /// Solves M x = b (initial accelerations); false when M is singular.
   bool solve_mass(const Vector& b, Vector& x);
   const LinearSolver& solver() const { return *solver_; }
@@ -227,6 +232,17 @@ class System {
   std::vector<double> mass_band_;
   std::ptrdiff_t mass_width_ = 0;
   mutable SparseMatrix mass_copy_;
+  // Band assembly on one thread: columns [0, band_started_) of the band hold their start (the
+  // fill rows zero, mass·M below) for the current evaluation. An element's columns are started
+  // just before it scatters, so a chain's band is written while in cache rather than in a pass
+  // of its own; with band_inertia_, starting a column also subtracts its M a from band_force_.
+  int band_started_ = 0;
+  double band_start_mass_ = 0.0;
+  const Vector* band_inertia_ = nullptr;
+  Vector* band_force_ = nullptr;
+  void start_band_columns(int first, int last);
+  /// Whether some element set is assembled on several threads (then the band is started whole).
+  bool assembles_in_parallel() const;
   /// The band's copy in compressed form: every entry of the band within the matrix.
   SparseMatrix band_to_compressed(const double* band, std::ptrdiff_t stride, std::ptrdiff_t diagonal) const;
   /// Position of entry (i, j) in band_.

@@ -168,7 +168,7 @@ void BandedLuSolver::load_border_columns(const SparseMatrix& a) {
   }
 }
 
-bool BandedLuSolver::factor_band(const SparseMatrix* a) {
+bool BandedLuSolver::factor_band(const SparseMatrix* a, double* y) {
   const int n = interior_, kl = band_.lower, ku = band_.upper;
   // Columns enter the band just before the first elimination step that can reach them
   // (step j updates columns up to j + kv), so each is copied while it is still in cache.
@@ -190,12 +190,16 @@ bool BandedLuSolver::factor_band(const SparseMatrix* a) {
     smallest_pivot_ = std::min(smallest_pivot_, std::abs(u));
     largest_pivot_ = std::max(largest_pivot_, std::abs(u));
     last_column = std::max(last_column, std::min(j + ku + pivot, n - 1));
-    if (pivot != 0)  // swap rows j and j + pivot in columns j..last_column
+    if (pivot != 0) {  // swap rows j and j + pivot in columns j..last_column
       for (int c = j; c <= last_column; ++c) std::swap(at(j, c), at(j + pivot, c));
+      if (y != nullptr) std::swap(y[j], y[j + pivot]);
+    }
     const double inverse = 1.0 / u;
     inverse_pivot_[static_cast<std::size_t>(j)] = inverse;
     if (below == 0) continue;
     for (int r = 1; r <= below; ++r) column[r] *= inverse;  // the multipliers L(j + r, j)
+    if (y != nullptr)
+      for (int r = 1; r <= below; ++r) y[j + r] -= column[r] * y[j];
     for (int c = j + 1; c <= last_column; ++c) {
       double* target = &at(j, c);  // target[r] = A(j + r, c)
       const double f = target[0];
@@ -257,12 +261,15 @@ bool BandedLuSolver::factorize(const SparseMatrix& a) {
   return factorized_;
 }
 
-bool BandedLuSolver::factorize_assembled() {
+bool BandedLuSolver::factorize_assembled(const Vector* b, Vector* x) {
   if (!band_assembly_possible()) throw Error("banded: factorize_assembled needs an analyzed matrix without a border");
+  if (b != nullptr && b->size() != size_) throw Error("banded: right-hand side has the wrong size");
   use_fallback_ = false;
   smallest_pivot_ = INFINITY;
   largest_pivot_ = 0.0;
-  factorized_ = factor_band(nullptr) && smallest_pivot_ / largest_pivot_ >= kSingularPivotRatio;
+  if (b != nullptr) *x = *b;
+  factorized_ = factor_band(nullptr, b != nullptr ? x->data() : nullptr) && smallest_pivot_ / largest_pivot_ >= kSingularPivotRatio;
+  if (factorized_ && b != nullptr) back_substitute(x->data());
   return factorized_;
 }
 
@@ -276,6 +283,12 @@ void BandedLuSolver::band_solve(double* y) const {
     const double* column = at(j, j);
     for (int r = 1; r <= below; ++r) y[j + r] -= column[r] * y[j];
   }
+  back_substitute(y);
+}
+
+void BandedLuSolver::back_substitute(double* y) const {
+  const int n = interior_;
+  const auto at = [this](int i, int j) { return &lu_[static_cast<std::size_t>(j) * ld_ + static_cast<std::size_t>(kv_ + i - j)]; };
   for (int j = n - 1; j >= 0; --j) {  // U x = y by columns; U has upper bandwidth u_upper ≤ kv
     const double* column = at(j, j);  // column[-s] = U(j − s, j)
     const double xj = y[j] * inverse_pivot_[static_cast<std::size_t>(j)];

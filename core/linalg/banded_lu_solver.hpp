@@ -65,8 +65,10 @@ class BandedLuSolver final : public LinearSolver {
   double* band_values() { return lu_.data(); }
   std::size_t band_stride() const { return ld_; }
   int band_diagonal() const { return kv_; }
-  /// Factors the band as the caller assembled it, in place; as factorize() otherwise.
-  bool factorize_assembled();
+  /// Factors the band as the caller assembled it, in place; as factorize() otherwise. With b,
+  /// also solves A x = b: the forward substitution runs with the elimination, while each
+  /// column is in cache (x as solve() gives it; unspecified when A is singular).
+  bool factorize_assembled(const Vector* b = nullptr, Vector* x = nullptr);
 
   /// The interior's bandwidths and the border equations (original numbering).
   Bandwidth bandwidth() const { return band_; }
@@ -86,9 +88,11 @@ class BandedLuSolver final : public LinearSolver {
   void load_border_columns(const SparseMatrix& a);
   /// Factors A11 in the band, loading A's columns into it as it goes (none: the band holds A11
   /// already); false on a zero or non-finite pivot. Updates the pivot extremes.
-  bool factor_band(const SparseMatrix* a);
-  /// y = A11⁻¹ y with the band factors (y in interior positions).
+  /// With y, applies each step's row interchange and elimination to y as well (L y = P y).
+  bool factor_band(const SparseMatrix* a, double* y = nullptr);
+  /// y = A11⁻¹ y with the band factors (y in interior positions): L y = P y, then U y = y.
   void band_solve(double* y) const;
+  void back_substitute(double* y) const;
   bool factor_with_fallback(const SparseMatrix& a);
 
   Bandwidth band_;

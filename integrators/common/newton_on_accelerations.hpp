@@ -80,11 +80,10 @@ StepReport solve_newton(System& system, const NewtonSettings& s, const Vector& r
                        " iterations (||R||: " + residual_history(report.residual_norms) + ")";
       return report;
     }
-    if (!system.factorize()) {
+    if (!system.factorize_and_solve(r, correction)) {  // J Δ = R
       report.message = "the effective matrix is singular (||R||: " + residual_history(report.residual_norms) + ")";
       return report;
     }
-    system.solve(r, correction);  // J Δ = R
     ++report.iterations;
     double length = 1.0;
     move(1.0);

@@ -27,8 +27,7 @@ StepReport NewmarkIntegrator::start(System& system, State& state) {
 
 // r = F − P − M a at the current iterate; returns ||r||.
 double NewmarkIntegrator::residual(System& system, double t, const MatrixCoefficients* coefficients) {
-  system.evaluate(t, d_, v_, r_, coefficients);
-  system.subtract_mass_times(a_, r_);
+  system.evaluate(t, d_, v_, r_, coefficients, &a_);
   return r_.norm();
 }
 

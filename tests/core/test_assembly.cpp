@@ -348,6 +348,35 @@ TEST(BandAssembly, GivesTheCompressedMatrixsValuesAndSolutionToTheBit) {
     reference.solve(b, x_reference);
     band.solve(b, x_band);
     EXPECT_TRUE(x_band == x_reference);
+    // The forward substitution run with the elimination gives the same bits.
+    band.evaluate(0.0, d, v, force_band, &coef);
+    Vector x_fused;
+    ASSERT_TRUE(band.factorize_and_solve(b, x_fused));
+    EXPECT_TRUE(x_fused == x_reference);
+    EXPECT_NO_THROW(band.solve(b, x_band));  // the factors stay for further solves
+    EXPECT_TRUE(x_band == x_reference);
+  }
+}
+
+// With accelerations, evaluate() takes the inertia in the same pass: F − P − M a as
+// subtract_mass_times gives it, to round-off (the sums are taken in another order).
+TEST(BandAssembly, TakesTheInertiaWithTheMassBand) {
+  Model model = random_chain(400, 7u, 0);
+  std::mt19937 rng(3u);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const MatrixCoefficients coef{1.0, 0.05, 0.01};
+  for (const char* solver : {"klu", "banded"}) {
+    SCOPED_TRACE(solver);
+    System system(model, solver);
+    const int n = system.size();
+    Vector d(n), v(n), a(n), with_inertia, force;
+    for (int i = 0; i < n; ++i) d[i] = u(rng), v[i] = u(rng), a[i] = u(rng);
+    system.evaluate(0.0, d, v, with_inertia, &coef, &a);
+    system.evaluate(0.0, d, v, force, &coef);
+    const Vector reference = force - Matrix(system.mass_matrix()) * a;
+    EXPECT_LT((with_inertia - reference).lpNorm<Eigen::Infinity>(), 1e-12 * reference.lpNorm<Eigen::Infinity>());
+    system.evaluate(0.0, d, v, with_inertia, nullptr, &a);  // forces alone, with the inertia
+    EXPECT_LT((with_inertia - reference).lpNorm<Eigen::Infinity>(), 1e-12 * reference.lpNorm<Eigen::Infinity>());
   }
 }
 
