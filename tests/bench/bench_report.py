@@ -370,7 +370,11 @@ class Report:
         parts = [("element evaluation (every element, force and tangent)", elements, b_el),
                  ("scatter (System::evaluate less the element evaluation)",
                   evaluate - elements if evaluate is not None and elements is not None else None, b_ev),
-                 ("assembly, whole (System::evaluate with the matrix)", evaluate, b_ev)]
+                 ("assembly, whole (System::evaluate with the matrix, compressed: klu)", evaluate, b_ev)]
+        band = f"BM_SystemEvaluateBand/{n}"
+        if band in self.bench:
+            parts.append(("assembly into the band (System::evaluate, band assembly: the default for a beam)",
+                          self.seconds(band), self.bench[band]["bytes"]))
         for kind, label in (("Factorize", "factorization"), ("Solve", "solve")):
             name = f"BM_{kind}/auto/{n}"
             if name in self.bench:

@@ -15,9 +15,12 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <tuple>
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/linalg/banded_lu_solver.hpp"
 #include "core/linalg/linear_solver.hpp"
 #include "core/plugin_loader.hpp"
 #include "core/scenario.hpp"
@@ -71,38 +74,44 @@ Vector deformed(int size, double scale) {
   return d;
 }
 
-// A beam with its System and its Newton matrix at a deformed state.
+// A beam with its System and its Newton matrix at a deformed state. "klu" keeps the Newton matrix
+// compressed (the pattern the solver kernels factor); "banded" assembles into the band, as the
+// default ("auto") does for a beam.
 struct Beam {
-  explicit Beam(int elements, int threads = 1)
-      : scenario(beam_scenario(elements)), system(scenario->model, "klu", threads), d(deformed(system.size(), 0.05)),
+  explicit Beam(int elements, int threads = 1, const std::string& solver = "klu")
+      : scenario(beam_scenario(elements)), system(scenario->model, solver, threads), d(deformed(system.size(), 0.05)),
         v(deformed(system.size(), 0.5)) {
     system.evaluate(kDt, d, v, force, &kNewmark);
+    if (system.assembles_in_band()) {  // the band's entries (jacobian() would copy them)
+      const auto band = dynamic_cast<const strand::BandedLuSolver&>(system.solver()).bandwidth();
+      kd = std::max(band.lower, band.upper);
+      nonzero_count = static_cast<double>(band.lower + band.upper + 1) * system.size();
+      return;
+    }
+    const auto& a = system.jacobian();
+    for (int j = 0; j < a.outerSize(); ++j)
+      for (int p = a.outerIndexPtr()[j]; p < a.outerIndexPtr()[j + 1]; ++p) kd = std::max(kd, std::abs(a.innerIndexPtr()[p] - j));
+    nonzero_count = static_cast<double>(a.nonZeros());
   }
   std::unique_ptr<Scenario> scenario;
   System system;
   Vector d, v, force;
+  int kd = 0;                  // half bandwidth max |i − j| of the pattern (5 in node order: 3 DOFs a node)
+  double nonzero_count = 0.0;  // of the compressed matrix, or the band's entries
 
   int dofs() const { return system.size(); }
-  double nonzeros() const { return static_cast<double>(system.jacobian().nonZeros()); }
-  // Half bandwidth max |i − j| of the Newton matrix's pattern (5 in node order: 3 DOFs a node).
-  int half_bandwidth() const {
-    const auto& a = system.jacobian();
-    int kd = 0;
-    for (int j = 0; j < a.outerSize(); ++j)
-      for (int p = a.outerIndexPtr()[j]; p < a.outerIndexPtr()[j + 1]; ++p)
-        kd = std::max(kd, std::abs(a.innerIndexPtr()[p] - j));
-    return kd;
-  }
+  double nonzeros() const { return nonzero_count; }
+  int half_bandwidth() const { return kd; }
   // Bytes of band LU factors, n (2 kd + 1) values: what a factorization writes and a solve reads.
   double factor_bytes() const { return 8.0 * dofs() * (2.0 * half_bandwidth() + 1.0); }
 };
 
 // Google Benchmark calls a kernel several times while it settles the iteration count: the
 // beams are built once a size and kept.
-Beam& beam_of(int elements, int threads = 1) {
-  static std::map<std::pair<int, int>, std::unique_ptr<Beam>> beams;
-  auto& beam = beams[{elements, threads}];
-  if (!beam) beam = std::make_unique<Beam>(elements, threads);
+Beam& beam_of(int elements, int threads = 1, const std::string& solver = "klu") {
+  static std::map<std::tuple<int, int, std::string>, std::unique_ptr<Beam>> beams;
+  auto& beam = beams[{elements, threads, solver}];
+  if (!beam) beam = std::make_unique<Beam>(elements, threads, solver);
   return *beam;
 }
 
@@ -162,21 +171,37 @@ void BM_ElementsAll(benchmark::State& state) {
 // Bytes with the matrix: the Newton matrix's values written and the mass matrix's read once
 // (16 per nonzero), d and v read and the force written (24 per DOF). Force only: 24 per DOF.
 
-void evaluate_kernel(benchmark::State& state, Beam& beam) {
+void evaluate_kernel(benchmark::State& state, Beam& beam, double bytes) {
   for (auto _ : state) {
     beam.system.evaluate(kDt, beam.d, beam.v, beam.force, &kNewmark);
-    benchmark::DoNotOptimize(beam.system.jacobian().valuePtr());
+    benchmark::DoNotOptimize(beam.force.data());
     benchmark::ClobberMemory();
   }
-  set_size_counters(state, beam, 16.0 * beam.nonzeros() + 24.0 * beam.dofs());
+  set_size_counters(state, beam, bytes);
 }
 
-void BM_SystemEvaluate(benchmark::State& state) { evaluate_kernel(state, beam_of(static_cast<int>(state.range(0)))); }
+void BM_SystemEvaluate(benchmark::State& state) {
+  Beam& beam = beam_of(static_cast<int>(state.range(0)));
+  evaluate_kernel(state, beam, 16.0 * beam.nonzeros() + 24.0 * beam.dofs());
+}
+
+// Into the band (the default for a beam). Bytes: the band written, 8 (3 kd + 1) a DOF (its kd
+// fill rows included), the mass band read, 8 (2 kd + 1), d, v read and the force written, 24.
+double band_assembly_bytes(const Beam& beam) {
+  const double kd = beam.half_bandwidth();
+  return beam.dofs() * (8.0 * (3.0 * kd + 1.0) + 8.0 * (2.0 * kd + 1.0) + 24.0);
+}
+
+void BM_SystemEvaluateBand(benchmark::State& state) {
+  Beam& beam = beam_of(static_cast<int>(state.range(0)), 1, "banded");
+  evaluate_kernel(state, beam, band_assembly_bytes(beam));
+}
 
 // The same on `run.threads` = range(1) threads (colored parallel assembly, sets of ≥ 2048
 // elements): the speed-up of element evaluation and assembly, 1 against 2 threads.
 void BM_SystemEvaluateThreads(benchmark::State& state) {
-  evaluate_kernel(state, beam_of(static_cast<int>(state.range(0)), static_cast<int>(state.range(1))));
+  Beam& beam = beam_of(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), "banded");
+  evaluate_kernel(state, beam, band_assembly_bytes(beam));
   state.counters["threads"] = static_cast<double>(state.range(1));
 }
 
@@ -295,6 +320,7 @@ void register_beam_kernels() {
   for (const int n : kSizes) {
     benchmark::RegisterBenchmark("BM_ElementsAll", BM_ElementsAll)->Arg(n)->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark("BM_SystemEvaluate", BM_SystemEvaluate)->Arg(n)->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark("BM_SystemEvaluateBand", BM_SystemEvaluateBand)->Arg(n)->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark("BM_SystemForce", BM_SystemForce)->Arg(n)->Unit(benchmark::kMicrosecond);
   }
   for (const int n : {100000, 1000000})
