@@ -45,8 +45,8 @@ std::vector<std::string> linear_solver_names();
 std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, int size,
                                                  bool symmetric_positive_definite = false);
 
-/// The same, with the matrix pattern known: "auto" then also picks "banded" when the band
-/// holds few more entries than the pattern (see linear_solver.cpp for the measurement).
+/// The same, with the matrix pattern known: "auto" then also picks "banded" when the band, with
+/// its border (band_structure_of), holds few more entries than the pattern (linear_solver.cpp).
 std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, const SparseMatrix& pattern,
                                                  bool symmetric_positive_definite = false);
 

@@ -218,7 +218,7 @@ void BM_SystemForce(benchmark::State& state) {
 // --- linear solvers on the beam's Newton matrix -------------------------------------------------
 
 std::unique_ptr<strand::LinearSolver> solver_for(const std::string& name, const Beam& beam) {
-  return strand::make_linear_solver(name, beam.dofs(), false);  // as System makes it
+  return strand::make_linear_solver(name, beam.system.jacobian(), false);  // as System makes it: "auto" from the pattern
 }
 
 // Symbolic analysis of the pattern (with the solver's construction). Bytes: the pattern read,
