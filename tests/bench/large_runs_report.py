@@ -52,7 +52,7 @@ def main(results_dir, doc):
     for n in (10**5, 10**6):
         if (n, 1) in by and (n, 2) in by:
             s = by[(n, 1)]["seconds_stepping"] / by[(n, 2)]["seconds_stepping"]
-            lines.append(f"- speed-up of the stepping from 1 to 2 threads at N = {n:.0e}: {s:.2f}× (goal ≥ 1.6× at 10^6)")
+            lines.append(f"- speed-up of the stepping from 1 to 2 threads at N = {n:.0e}: {s:.2f}× (not a goal: the goal of 1.6× is for element evaluation and assembly, the suite's table above)")
     lines += ["", END]
     with open(doc) as f:
         text = f.read()
