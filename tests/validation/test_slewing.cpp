@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/linalg/banded_lu_solver.hpp"
 #include "core/run_driver.hpp"
 #include "test_support.hpp"
 
@@ -295,6 +296,37 @@ TEST(SlewingClosedLoop, TwoStepPredictorGivesTheSameRunInUnderHalfTheIterations)
       << two_step.report.newton_iterations << " vs " << zero.report.newton_iterations;
   EXPECT_EQ(two_step.report.line_search_cuts, 0);
   EXPECT_GT(zero.report.line_search_cuts, 100);
+}
+
+}  // namespace
+}  // namespace strand
+
+namespace strand {
+namespace {
+
+// The controller couples the root rotation to the tip: "auto" factors the Newton matrix by the
+// banded LU with that one equation as its border (block LU through the Schur complement). The
+// run is KLU's to round-off, through the maneuver and the vibration after it.
+TEST(SlewingClosedLoop, BorderedBandedSolverGivesKlusRun) {
+  Scenario sc = load(kClosedLoop);
+  System probe_system(sc.model, sc.run.solver);
+  const auto& banded = dynamic_cast<const BandedLuSolver&>(probe_system.solver());
+  ASSERT_EQ(banded.border().size(), 1u);
+  EXPECT_EQ(probe_system.dofs().dof(banded.border()[0]), sc.model.dof(0, "rz")) << "the root rotation";
+  EXPECT_FALSE(probe_system.assembles_in_band());  // a border: the compressed matrix is kept
+
+  const History klu = run(kClosedLoop, {"run.solver=klu"}), bordered = run(kClosedLoop);
+  ASSERT_EQ(klu.rows.size(), bordered.rows.size());
+  EXPECT_EQ(klu.report.newton_iterations, bordered.report.newton_iterations);
+  for (const char* name : {"theta", "u", "v", "M", "fuel"}) {
+    const auto a = klu.column(name), b = bordered.column(name);
+    double scale = 0.0, diff = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      scale = std::max(scale, std::abs(a[i]));
+      diff = std::max(diff, std::abs(a[i] - b[i]));
+    }
+    EXPECT_LT(diff, 1e-9 * scale) << name << ": KLU's and the bordered banded LU's runs differ by " << diff;
+  }
 }
 
 }  // namespace
