@@ -342,6 +342,24 @@ class Report:
             lines.append(f"| {power_of_ten(n)} | {int(dofs)} | " + " | ".join(cells) + " |")
         return [f"{title} (µs a call):", ""] + lines
 
+    def controlled_table(self):
+        """Factorization + solve on the controlled beam's matrix: KLU against the banded LU with a
+        border (BM_FactorSolveControlled)."""
+        sizes = sorted({int(n.split("/")[-1]) for n in self.bench if n.startswith("BM_FactorSolveControlled/klu/")})
+        if not sizes:
+            return ["(the controlled-beam kernels were not run)"]
+        lines = ["| N | DOFs | klu µs | banded µs (border equations) | klu / banded |", "|---|---|---|---|---|"]
+        for n in sizes:
+            klu, banded = self.seconds(f"BM_FactorSolveControlled/klu/{n}"), self.seconds(f"BM_FactorSolveControlled/banded/{n}")
+            b = self.bench.get(f"BM_FactorSolveControlled/banded/{n}", {})
+            dofs = self.bench[f"BM_FactorSolveControlled/klu/{n}"]["dofs"]
+            ratio = fmt(klu / banded) if klu and banded else "—"
+            lines.append(f"| {power_of_ten(n)} | {int(dofs)} | {fmt(klu * 1e6) if klu else '—'} | "
+                         f"{fmt(banded * 1e6) if banded else '—'} ({int(b.get('border', 0))}) | {ratio} |")
+        return ["A Newton iteration's factorization and solve on the controlled beam's matrix (hinged, the "
+                "slewing note's shadow-beam controller sensing the tip: a band and the root rotation's row "
+                "reaching the tip), CPU µs a call:", ""] + lines
+
     def auto_picks(self):
         picks = {}
         for e in self.newton:
@@ -409,6 +427,7 @@ class Report:
         out += self.solver_table("Factorize", "Numeric factorization after the first") + [""]
         out += self.solver_table("Solve", "Solve with the factors") + [""]
         out += self.solver_table("Analyze", "Symbolic analysis") + [""]
+        out += self.controlled_table() + [""]
         out += ["### Memory bandwidth and the bound per part", ""] + self.stream() + [""]
         out += self.bandwidth_table() + [""] + self.element()
         out += ["", f"### The open-loop run as a whole process", "",

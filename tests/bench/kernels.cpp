@@ -45,8 +45,10 @@ strand::Registry& registry() {
 }
 
 // The beam of `strand bench newton` (apps/strand/bench_command.cpp): the slewing note's section,
-// elements of length 1, clamped at x = 0.
-std::unique_ptr<Scenario> beam_scenario(int elements) {
+// elements of length 1, clamped at x = 0. Controlled: hinged at x = 0 instead and slewed by the
+// note's shadow-beam controller (closed_loop.yaml's gains), which senses the tip: its Newton
+// matrix is the beam's band with one far-reaching equation, the root rotation.
+std::unique_ptr<Scenario> beam_scenario(int elements, bool controlled = false) {
   std::ostringstream y;
   y << "format_version: 1\n"
        "model:\n"
@@ -54,9 +56,16 @@ std::unique_ptr<Scenario> beam_scenario(int elements) {
        "    - {name: beam, type: svq_beam2d, line: {from: [0, 0], to: ["
     << elements << ", 0], elements: " << elements
     << "}, E: 10000, G: 12000, A: 1, I: 0.1, rho: 1, mass: consistent}\n"
-       "constraints:\n"
-       "  - {type: fixed, node: beam.start}\n"
-       "integrator: {type: newmark}\n"
+       "constraints:\n";
+  if (controlled) {
+    y << "  - {type: fixed, node: beam.start, dofs: [ux, uy]}\n"
+         "controllers:\n"
+         "  - {type: shadow_beam, name: slew, root: beam.start, tip: beam.end, beam: beam, alpha1: 0.2, alpha2: 0.2,\n"
+         "     beta_c: 0.2, path: {type: rest_to_rest_quintic, theta_start: 0, theta_end: 1.5707963267948966, t_end: 5}}\n";
+  } else {
+    y << "  - {type: fixed, node: beam.start}\n";
+  }
+  y << "integrator: {type: newmark}\n"
        "run: {t_end: 1, dt: 0.01}\n";
   auto doc = strand::ScenarioDocument::load_string(y.str(), "bench-kernels.yaml");
   return std::make_unique<Scenario>(strand::build_scenario(std::move(doc), registry()));
@@ -78,8 +87,8 @@ Vector deformed(int size, double scale) {
 // compressed (the pattern the solver kernels factor); "banded" assembles into the band, as the
 // default ("auto") does for a beam.
 struct Beam {
-  explicit Beam(int elements, int threads = 1, const std::string& solver = "klu")
-      : scenario(beam_scenario(elements)), system(scenario->model, solver, threads), d(deformed(system.size(), 0.05)),
+  explicit Beam(int elements, int threads = 1, const std::string& solver = "klu", bool controlled = false)
+      : scenario(beam_scenario(elements, controlled)), system(scenario->model, solver, threads), d(deformed(system.size(), 0.05)),
         v(deformed(system.size(), 0.5)) {
     system.evaluate(kDt, d, v, force, &kNewmark);
     if (system.assembles_in_band()) {  // the band's entries (jacobian() would copy them)
@@ -108,10 +117,10 @@ struct Beam {
 
 // Google Benchmark calls a kernel several times while it settles the iteration count: the
 // beams are built once a size and kept.
-Beam& beam_of(int elements, int threads = 1, const std::string& solver = "klu") {
-  static std::map<std::tuple<int, int, std::string>, std::unique_ptr<Beam>> beams;
-  auto& beam = beams[{elements, threads, solver}];
-  if (!beam) beam = std::make_unique<Beam>(elements, threads, solver);
+Beam& beam_of(int elements, int threads = 1, const std::string& solver = "klu", bool controlled = false) {
+  static std::map<std::tuple<int, int, std::string, bool>, std::unique_ptr<Beam>> beams;
+  auto& beam = beams[{elements, threads, solver, controlled}];
+  if (!beam) beam = std::make_unique<Beam>(elements, threads, solver, controlled);
   return *beam;
 }
 
@@ -273,6 +282,28 @@ void solve_kernel(benchmark::State& state, const std::string& name) {
   set_size_counters(state, beam, beam.factor_bytes() + 16.0 * beam.dofs());
 }
 
+// A Newton iteration's linear algebra, factorization and solve, on the controlled beam's matrix
+// (a band and the root rotation's row reaching the tip): KLU against the banded LU with that
+// equation as its border, the choice of "auto". Reports the border's size and the residual.
+void controlled_kernel(benchmark::State& state, const std::string& name) {
+  const Beam& beam = beam_of(static_cast<int>(state.range(0)), 1, "klu", true);
+  const auto& a = beam.system.jacobian();
+  const auto solver = factored(state, name, beam);
+  if (!solver) return;
+  const Vector b = deformed(beam.dofs(), 1.0);
+  Vector x(beam.dofs());
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(solver->factorize(a));
+    solver->solve(b, x);
+    benchmark::DoNotOptimize(x.data());
+    benchmark::ClobberMemory();
+  }
+  if (const auto* banded = dynamic_cast<const strand::BandedLuSolver*>(solver.get()))
+    state.counters["border"] = static_cast<double>(banded->border().size());
+  state.counters["rel_residual"] = (a * x - b).norm() / b.norm();
+  set_size_counters(state, beam, 12.0 * beam.nonzeros() + 16.0 * beam.dofs());  // A, b and x: no band model for KLU
+}
+
 // --- stream: the machine's memory bandwidth ----------------------------------------------------
 // Bytes as STREAM counts them: copy a = b moves 16 per element, triad a = b + s c moves 24.
 
@@ -330,6 +361,11 @@ void register_beam_kernels() {
           ->Unit(benchmark::kMillisecond)
           ->MinTime(2.0)  // a call at 10^6 takes 0.1-0.3 s: enough of them to see past the noise
           ->UseRealTime();
+  for (const std::string name : {"klu", "banded"})
+    for (const int n : kSizes)
+      benchmark::RegisterBenchmark(("BM_FactorSolveControlled/" + name).c_str(), controlled_kernel, name)
+          ->Arg(n)
+          ->Unit(benchmark::kMicrosecond);
   for (const std::string& name : strand::linear_solver_names()) {
     for (const int n : kSizes) {
       if (name == "dense" && 3 * n > kDenseMaxDofs) continue;
