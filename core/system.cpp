@@ -114,6 +114,8 @@ System::System(Model& model, const std::string& solver, int threads)
     local_rotation_.push_back(std::move(rotation));
   }
   assemble_mass();
+  threaded_band_ = band_solver_ != nullptr && assembles_in_parallel();
+  if (threaded_band_) plan_column_starts();
   time_ = std::numeric_limits<double>::quiet_NaN();  // force the first set_time to evaluate
   set_time(0.0);
 }
@@ -251,6 +253,49 @@ void System::start_band_columns(int first, int last) {
   }
 }
 
+void System::plan_column_starts() {
+  std::vector<char> started(static_cast<std::size_t>(size()), 0);
+  const auto add = [&](std::vector<std::pair<int, int>>& ranges, int column) {
+    if (!ranges.empty() && ranges.back().second == column)
+      ++ranges.back().second;
+    else
+      ranges.emplace_back(column, column + 1);
+  };
+  range_begin_.assign(model_.element_sets.size(), {});
+  column_ranges_.assign(model_.element_sets.size(), {});
+  for (std::size_t s = 0; s < model_.element_sets.size(); ++s) {
+    const auto& set = model_.element_sets[s];
+    const auto order = assembler_.element_order(s);
+    const auto block_begin = assembler_.block_begin(s);
+    const bool parallel = order.size() >= kParallelMinElements;
+    // The assembly order: blocks are numbered color by color (Assembler::block_begin); a set
+    // assembled on one thread goes in element order, as one block.
+    const int blocks = parallel ? static_cast<int>(block_begin.size()) - 1 : 1;
+    auto& ranges = column_ranges_[s];
+    range_begin_[s].push_back(0);
+    for (int b = 0; b < blocks; ++b) {
+      const int first = parallel ? block_begin[b] : 0;
+      const int last = parallel ? block_begin[b + 1] : static_cast<int>(order.size());
+      for (int i = first; i < last; ++i)
+        for (DofId dof : set.element_dofs(static_cast<std::size_t>(parallel ? order[i] : i))) {
+          const int eq = dofs_.equation(dof);
+          if (eq < 0 || started[static_cast<std::size_t>(eq)]) continue;
+          started[static_cast<std::size_t>(eq)] = 1;
+          add(ranges, eq);
+        }
+      range_begin_[s].push_back(static_cast<int>(ranges.size()));
+    }
+  }
+  for (int eq = 0; eq < size(); ++eq)
+    if (!started[static_cast<std::size_t>(eq)]) add(unreached_columns_, eq);
+}
+
+void System::start_column_ranges(std::size_t s, int block) {
+  const auto& ranges = column_ranges_[s];
+  for (int r = range_begin_[s][static_cast<std::size_t>(block)]; r < range_begin_[s][static_cast<std::size_t>(block) + 1]; ++r)
+    start_band_columns(ranges[static_cast<std::size_t>(r)].first, ranges[static_cast<std::size_t>(r)].second);
+}
+
 bool System::assembles_in_parallel() const {
   if (threads_ == 1) return false;
   return std::any_of(model_.element_sets.begin(), model_.element_sets.end(),
@@ -356,8 +401,10 @@ void System::add_element_matrix(std::size_t s, std::size_t e, std::span<const in
 void System::add_element_set(std::size_t s, const Vector& d, const Vector& v, Vector& force,
                              const MatrixCoefficients* coefficients) {
   const auto order = assembler_.element_order(s);
+  const bool start_columns = threaded_band_ && coefficients != nullptr;
   if (threads_ == 1 || order.size() < kParallelMinElements) {
     // Element order: one thread gives bitwise the results of the serial code before threads.
+    if (start_columns) start_column_ranges(s, 0);
     const std::size_t count = model_.element_sets[s].elements.size();
     for (std::size_t e = 0; e < count; ++e) add_element(s, e, element_scratch_[s], d, v, force, coefficients);
     return;
@@ -377,8 +424,11 @@ void System::add_element_set(std::size_t s, const Vector& d, const Vector& v, Ve
     ElementScratch& x = thread == 0 ? element_scratch_[s] : thread_scratch_[static_cast<std::size_t>(thread - 1)][s];
     const auto guarded = [&](int first_block, int last_block) {  // blocks [first, last), in order
       try {
-        for (int i = block_begin[first_block]; i < block_begin[last_block]; ++i)
-          add_element(s, static_cast<std::size_t>(order[i]), x, d, v, force, coefficients);
+        for (int b = first_block; b < last_block; ++b) {
+          if (start_columns) start_column_ranges(s, b);
+          for (int i = block_begin[b]; i < block_begin[b + 1]; ++i)
+            add_element(s, static_cast<std::size_t>(order[i]), x, d, v, force, coefficients);
+        }
       } catch (...) {
 #pragma omp critical(strand_assembly_failure)
         if (!failure) failure = std::current_exception();
@@ -407,7 +457,13 @@ void System::evaluate(double t, const Vector& d, const Vector& v, Vector& force,
   bool inertia_taken = false;
   if (coefficients) {
     zero(force_roundoff_);
-    if (band_solver_ != nullptr && !assembles_in_parallel()) {
+    if (threaded_band_) {  // the blocks start their columns (plan_column_starts), the inertia after
+      band_start_mass_ = coefficients->mass;
+      band_started_ = size();
+      band_inertia_ = nullptr;
+      band_assembled_ = true;
+      band_factored_ = false;
+    } else if (band_solver_ != nullptr) {
       // Band columns started as the elements reach them (start_band_columns), the inertia with them.
       band_start_mass_ = coefficients->mass;
       band_started_ = 0;
@@ -425,6 +481,8 @@ void System::evaluate(double t, const Vector& d, const Vector& v, Vector& force,
     start_band_columns(band_started_, size());  // columns no element reaches
     band_started_ = size();
   }
+  if (threaded_band_ && coefficients)
+    for (const auto& [first, last] : unreached_columns_) start_band_columns(first, last);
   band_inertia_ = nullptr;
   for (std::size_t c = 0; c < model_.forces.size(); ++c) add_force_provider(c, t, d, v, force, coefficients);
   add_prescribed_inertia(force);

@@ -241,8 +241,20 @@ class System {
   const Vector* band_inertia_ = nullptr;
   Vector* band_force_ = nullptr;
   void start_band_columns(int first, int last);
-  /// Whether some element set is assembled on several threads (then the band is started whole).
+  /// Whether some element set is assembled on several threads.
   bool assembles_in_parallel() const;
+  // Band assembly with a set on threads: each block starts, before its elements, the band
+  // columns no block earlier in the assembly order reaches (a column's first block lies in the
+  // earliest color that reaches it, so no two threads start one, and every block finds its
+  // columns started). Per set, block b's column ranges are
+  // column_ranges_[s][range_begin_[s][b] .. range_begin_[s][b + 1]) (a set assembled on one
+  // thread: one block); the columns no element reaches are started after the sets.
+  bool threaded_band_ = false;
+  std::vector<std::vector<int>> range_begin_;
+  std::vector<std::vector<std::pair<int, int>>> column_ranges_;
+  std::vector<std::pair<int, int>> unreached_columns_;
+  void plan_column_starts();
+  void start_column_ranges(std::size_t s, int block);
   /// The band's copy in compressed form: every entry of the band within the matrix.
   SparseMatrix band_to_compressed(const double* band, std::ptrdiff_t stride, std::ptrdiff_t diagonal) const;
   /// Position of entry (i, j) in band_.

@@ -324,7 +324,7 @@ TEST(BandAssembly, GivesTheCompressedMatrixsValuesAndSolutionToTheBit) {
   std::mt19937 rng(2u);
   std::uniform_real_distribution<double> u(-1, 1);
   const MatrixCoefficients coef{0.7, 0.3, 1.9};
-  for (int threads : {1, 2}) {
+  for (int threads : {1, 2, 3}) {  // on threads, each block starts the band columns it reaches first
     SCOPED_TRACE("threads = " + std::to_string(threads));
     System compressed(model, "klu", threads), band(model, "banded", threads);
     ASSERT_FALSE(compressed.assembles_in_band());
