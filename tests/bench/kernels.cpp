@@ -264,43 +264,41 @@ void factorize_kernel(benchmark::State& state, const std::string& name) {
   set_size_counters(state, beam, 12.0 * beam.nonzeros() + beam.factor_bytes());
 }
 
-// A solve with the factors. Bytes: band factors read, b read, x written. Also reports the
-// relative residual ||A x − b|| / ||b|| of the solution, a check that the factors are right.
-void solve_kernel(benchmark::State& state, const std::string& name) {
-  const Beam& beam = beam_of(static_cast<int>(state.range(0)));
+// Solves with the factors of `name` on the beam's matrix, refactoring before each solve or not;
+// reports the relative residual ||A x − b|| / ||b|| of the solution, a check that the factors
+// are right. Returns the solver (null when the matrix was reported singular).
+std::unique_ptr<strand::LinearSolver> solve_loop(benchmark::State& state, const std::string& name, const Beam& beam,
+                                                 bool refactor) {
   const auto& a = beam.system.jacobian();
-  const auto solver = factored(state, name, beam);
-  if (!solver) return;
+  auto solver = factored(state, name, beam);
+  if (!solver) return nullptr;
   const Vector b = deformed(beam.dofs(), 1.0);
   Vector x(beam.dofs());
   for (auto _ : state) {
+    if (refactor) benchmark::DoNotOptimize(solver->factorize(a));
     solver->solve(b, x);
     benchmark::DoNotOptimize(x.data());
     benchmark::ClobberMemory();
   }
   state.counters["rel_residual"] = (a * x - b).norm() / b.norm();
-  set_size_counters(state, beam, beam.factor_bytes() + 16.0 * beam.dofs());
+  return solver;
+}
+
+// A solve with the factors. Bytes: band factors read, b read, x written.
+void solve_kernel(benchmark::State& state, const std::string& name) {
+  const Beam& beam = beam_of(static_cast<int>(state.range(0)));
+  if (solve_loop(state, name, beam, false)) set_size_counters(state, beam, beam.factor_bytes() + 16.0 * beam.dofs());
 }
 
 // A Newton iteration's linear algebra, factorization and solve, on the controlled beam's matrix
 // (a band and the root rotation's row reaching the tip): KLU against the banded LU with that
-// equation as its border, the choice of "auto". Reports the border's size and the residual.
+// equation as its border, the choice of "auto". Reports the border's size.
 void controlled_kernel(benchmark::State& state, const std::string& name) {
   const Beam& beam = beam_of(static_cast<int>(state.range(0)), 1, "klu", true);
-  const auto& a = beam.system.jacobian();
-  const auto solver = factored(state, name, beam);
+  const auto solver = solve_loop(state, name, beam, true);
   if (!solver) return;
-  const Vector b = deformed(beam.dofs(), 1.0);
-  Vector x(beam.dofs());
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(solver->factorize(a));
-    solver->solve(b, x);
-    benchmark::DoNotOptimize(x.data());
-    benchmark::ClobberMemory();
-  }
   if (const auto* banded = dynamic_cast<const strand::BandedLuSolver*>(solver.get()))
     state.counters["border"] = static_cast<double>(banded->border().size());
-  state.counters["rel_residual"] = (a * x - b).norm() / b.norm();
   set_size_counters(state, beam, 12.0 * beam.nonzeros() + 16.0 * beam.dofs());  // A, b and x: no band model for KLU
 }
 
