@@ -236,21 +236,23 @@ void System::start_jacobian(double mass) {
 // as subtract_mass_times does it.
 void System::start_band_columns(int first, int last) {
   const std::ptrdiff_t fill = band_stride_ - mass_width_;
-  const std::ptrdiff_t upper = mass_width_ - 1 - band_solver_->bandwidth().lower;
   const double mass = band_start_mass_;
-  const int n = size();
   for (int j = first; j < last; ++j) {
     double* column = band_ + static_cast<std::ptrdiff_t>(j) * band_stride_;
     const double* mass_column = mass_band_.data() + static_cast<std::ptrdiff_t>(j) * mass_width_;
     for (std::ptrdiff_t r = 0; r < fill; ++r) column[r] = 0.0;
     for (std::ptrdiff_t r = 0; r < mass_width_; ++r) column[fill + r] = mass * mass_column[r];
-    if (band_inertia_ == nullptr) continue;
-    const double aj = (*band_inertia_)[j];
-    const std::ptrdiff_t begin = std::max<std::ptrdiff_t>(0, upper - j);
-    const std::ptrdiff_t end = std::min<std::ptrdiff_t>(mass_width_, n - j + upper);
-    double* target = band_force_->data() + (j - upper);
-    for (std::ptrdiff_t t = begin; t < end; ++t) target[t] -= mass_column[t] * aj;
+    if (band_inertia_ != nullptr) subtract_mass_column(j, (*band_inertia_)[j], band_force_->data());
   }
+}
+
+void System::subtract_mass_column(int j, double aj, double* r) const {
+  const std::ptrdiff_t upper = band_solver_->bandwidth().upper;
+  const double* column = mass_band_.data() + static_cast<std::ptrdiff_t>(j) * mass_width_;  // column[t] = M(j − upper + t, j)
+  const std::ptrdiff_t first = std::max<std::ptrdiff_t>(0, upper - j);
+  const std::ptrdiff_t last = std::min<std::ptrdiff_t>(mass_width_, size() - j + upper);
+  double* target = r + (j - upper);
+  for (std::ptrdiff_t t = first; t < last; ++t) target[t] -= column[t] * aj;
 }
 
 void System::plan_column_starts() {
@@ -457,21 +459,16 @@ void System::evaluate(double t, const Vector& d, const Vector& v, Vector& force,
   bool inertia_taken = false;
   if (coefficients) {
     zero(force_roundoff_);
-    if (threaded_band_) {  // the blocks start their columns (plan_column_starts), the inertia after
+    if (band_solver_ != nullptr) {
+      // Band columns started as the elements first reach them (start_band_columns), on one
+      // thread with the inertia; on threads by each block (plan_column_starts), the inertia after.
       band_start_mass_ = coefficients->mass;
-      band_started_ = size();
-      band_inertia_ = nullptr;
-      band_assembled_ = true;
-      band_factored_ = false;
-    } else if (band_solver_ != nullptr) {
-      // Band columns started as the elements reach them (start_band_columns), the inertia with them.
-      band_start_mass_ = coefficients->mass;
-      band_started_ = 0;
-      band_inertia_ = accelerations;
+      band_started_ = threaded_band_ ? size() : 0;
+      band_inertia_ = threaded_band_ ? nullptr : accelerations;
       band_force_ = &force;
       band_assembled_ = true;
       band_factored_ = false;
-      inertia_taken = accelerations != nullptr;
+      inertia_taken = band_inertia_ != nullptr;
     } else {
       start_jacobian(coefficients->mass);
     }
@@ -598,28 +595,20 @@ void System::subtract_mass_times(const Vector& a, Vector& r) const {
     r.noalias() -= mass_ * a;
     return;
   }
-  // Column by column, as the compressed product: r_i −= M_ij a_j, rows within the matrix.
-  const int n = size();
-  const std::ptrdiff_t upper = band_solver_->bandwidth().upper;
-  for (int j = 0; j < n; ++j) {
-    const double aj = a[j];
-    const double* column = mass_band_.data() + static_cast<std::ptrdiff_t>(j) * mass_width_;  // column[t] = M(j − upper + t, j)
-    const std::ptrdiff_t first = std::max<std::ptrdiff_t>(0, upper - j);
-    const std::ptrdiff_t last = std::min<std::ptrdiff_t>(mass_width_, n - j + upper);
-    double* target = r.data() + (j - upper);
-    for (std::ptrdiff_t t = first; t < last; ++t) target[t] -= column[t] * aj;
-  }
+  for (int j = 0; j < size(); ++j) subtract_mass_column(j, a[j], r.data());  // column by column, as the compressed product
+}
+
+bool System::factorize_band(const Vector* b, Vector* x) {
+  if (!band_assembled_)
+    throw Error("System::factorize(): no Newton matrix was assembled in the band since the last factorization "
+                "(evaluate() with coefficients first)");
+  band_assembled_ = false;
+  band_factored_ = band_solver_->factorize_assembled(b, x);
+  return band_factored_;
 }
 
 bool System::factorize() {
-  if (band_solver_ != nullptr) {
-    if (!band_assembled_)
-      throw Error("System::factorize(): no Newton matrix was assembled since the last factorization (evaluate() "
-                  "with coefficients first)");
-    band_assembled_ = false;
-    band_factored_ = band_solver_->factorize_assembled();
-    return band_factored_;
-  }
+  if (band_solver_ != nullptr) return factorize_band(nullptr, nullptr);
   if (!analyzed_) {
     solver_->analyze(jacobian_);
     analyzed_ = true;
@@ -628,17 +617,10 @@ bool System::factorize() {
 }
 
 bool System::factorize_and_solve(const Vector& b, Vector& x) {
-  if (band_solver_ == nullptr) {
-    if (!factorize()) return false;
-    solve(b, x);
-    return true;
-  }
-  if (!band_assembled_)
-    throw Error("System::factorize_and_solve(): no Newton matrix was assembled since the last factorization "
-                "(evaluate() with coefficients first)");
-  band_assembled_ = false;
-  band_factored_ = band_solver_->factorize_assembled(&b, &x);
-  return band_factored_;
+  if (band_solver_ != nullptr) return factorize_band(&b, &x);
+  if (!factorize()) return false;
+  solve(b, x);
+  return true;
 }
 
 void System::solve(const Vector& b, Vector& x) {

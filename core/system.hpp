@@ -241,6 +241,10 @@ class System {
   const Vector* band_inertia_ = nullptr;
   Vector* band_force_ = nullptr;
   void start_band_columns(int first, int last);
+  /// r −= M(:, j) a_j from the mass band's column j (the rows within the matrix).
+  void subtract_mass_column(int j, double aj, double* r) const;
+  /// factorize() or factorize_and_solve() with band assembly.
+  bool factorize_band(const Vector* b, Vector* x);
   /// Whether some element set is assembled on several threads.
   bool assembles_in_parallel() const;
   // Band assembly with a set on threads: each block starts, before its elements, the band

@@ -45,13 +45,7 @@ Bandwidth interior_bandwidth(const SparseMatrix& a, const std::vector<int>& posi
 }  // namespace
 
 Bandwidth bandwidth_of(const SparseMatrix& a) {
-  Bandwidth b;
-  for (int j = 0; j < a.outerSize(); ++j)
-    for (SparseMatrix::InnerIterator it(a, j); it; ++it) {
-      b.lower = std::max(b.lower, static_cast<int>(it.row()) - j);
-      b.upper = std::max(b.upper, j - static_cast<int>(it.row()));
-    }
-  return b;
+  return interior_bandwidth(a, interior_positions(static_cast<int>(a.rows()), {}));  // no border
 }
 
 double BandStructure::storage(int size) const {
@@ -275,12 +269,11 @@ bool BandedLuSolver::factorize_assembled(const Vector* b, Vector* x) {
 
 void BandedLuSolver::band_solve(double* y) const {
   const int n = interior_, kl = band_.lower;
-  const auto at = [this](int i, int j) { return &lu_[static_cast<std::size_t>(j) * ld_ + static_cast<std::size_t>(kv_ + i - j)]; };
   for (int j = 0; j < n; ++j) {  // L y = P b, interchanges applied as they were made
     const int p = pivot_row_[static_cast<std::size_t>(j)];
     if (p != j) std::swap(y[p], y[j]);
     const int below = std::min(kl, n - 1 - j);
-    const double* column = at(j, j);
+    const double* column = &at(j, j);
     for (int r = 1; r <= below; ++r) y[j + r] -= column[r] * y[j];
   }
   back_substitute(y);
@@ -288,9 +281,8 @@ void BandedLuSolver::band_solve(double* y) const {
 
 void BandedLuSolver::back_substitute(double* y) const {
   const int n = interior_;
-  const auto at = [this](int i, int j) { return &lu_[static_cast<std::size_t>(j) * ld_ + static_cast<std::size_t>(kv_ + i - j)]; };
   for (int j = n - 1; j >= 0; --j) {  // U x = y by columns; U has upper bandwidth u_upper ≤ kv
-    const double* column = at(j, j);  // column[-s] = U(j − s, j)
+    const double* column = &at(j, j);  // column[-s] = U(j − s, j)
     const double xj = y[j] * inverse_pivot_[static_cast<std::size_t>(j)];
     y[j] = xj;
     const int above = std::min(u_upper_, j);

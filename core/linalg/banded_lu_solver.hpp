@@ -81,6 +81,7 @@ class BandedLuSolver final : public LinearSolver {
   // at lu_[r·ld + kv + i − r], kv = ku + kl (the top kl rows of each column take the fill-in
   // that row interchanges bring into U).
   double& at(int i, int j) { return lu_[static_cast<std::size_t>(j) * ld_ + kv_ + i - j]; }
+  const double& at(int i, int j) const { return lu_[static_cast<std::size_t>(j) * ld_ + kv_ + i - j]; }
   /// Zeroes interior column r of the band and copies A's entries of that column into it (and
   /// the border rows' entries into A21).
   void load_column(const SparseMatrix& a, int r);

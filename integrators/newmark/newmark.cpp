@@ -67,8 +67,9 @@ StepReport NewmarkIntegrator::step(System& system, State& state, double dt) {
 }
 
 std::vector<double> NewmarkIntegrator::save_state() const {
-  const Vector none = a_before_.size() == a_.size() ? Vector() : Vector::Zero(a_.size());  // not kept: zeros
-  return SavedVectors().scalar(has_before_ ? 1.0 : 0.0).vector(none.size() > 0 ? none : a_before_).values;
+  // a_{n−1} is kept for the two-step predictor only; zeros stand for it otherwise (one layout).
+  const Vector before = a_before_.size() == a_.size() ? a_before_ : Vector(Vector::Zero(a_.size()));
+  return SavedVectors().scalar(has_before_ ? 1.0 : 0.0).vector(before).values;
 }
 
 void NewmarkIntegrator::restore_state(std::span<const double> state) {
