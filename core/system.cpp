@@ -36,7 +36,7 @@ System::System(Model& model, const std::string& solver, int threads)
   if (auto* banded = dynamic_cast<BandedLuSolver*>(solver_.get())) {
     banded->analyze(assembler_.pattern());
     analyzed_ = true;
-    if (banded->band_assembly_possible()) {
+    if (banded->band_assembly_possible() && elements_fit_band(*banded)) {
       band_solver_ = banded;
       band_ = banded->band_values();
       band_stride_ = static_cast<std::ptrdiff_t>(banded->band_stride());
@@ -68,6 +68,7 @@ System::System(Model& model, const std::string& solver, int threads)
     s.m.resize(n * n);
     s.d_end.resize(n);
     s.eq.resize(n);
+    s.row_sums.resize(n);
     element_scratch_.push_back(std::move(s));
     std::vector<const ConservingElement*> conserving;
     for (const auto& e : set.elements) conserving.push_back(conserving_element(*e));
@@ -218,6 +219,7 @@ void System::start_jacobian(double mass) {
     band_started_ = columns;
     band_assembled_ = true;
     band_factored_ = false;
+    zero_far_entries();
     return;
   }
   double* values = jacobian_.valuePtr();
@@ -304,18 +306,20 @@ bool System::assembles_in_parallel() const {
                      [](const ElementSet& set) { return set.elements.size() >= kParallelMinElements; });
 }
 
-void System::add_stiffness_magnitude(std::size_t s, std::size_t e, std::span<const int> equations,
-                                     std::span<const double> k) {
-  const std::size_t n = equations.size();
+void System::add_stiffness_magnitude(std::size_t s, std::size_t e, ElementScratch& x) {
+  const std::size_t n = x.eq.size();
   const double h = element_size_[s][e];
   const auto& rotation = local_rotation_[s];
-  for (std::size_t a = 0; a < n; ++a) {
-    const int eq = equations[a];
-    if (eq < 0) continue;
-    double sum = 0.0;
-    for (std::size_t b = 0; b < n; ++b) sum += std::abs(k[b * n + a]) * (rotation[b] ? 1.0 : h);
-    force_roundoff_[eq] += std::numeric_limits<double>::epsilon() * sum;
+  // Row sums Σ_b |k_ab|·h_b taken column by column (k is column-major), each in the order of b.
+  double* sum = x.row_sums.data();
+  std::fill(sum, sum + n, 0.0);
+  for (std::size_t b = 0; b < n; ++b) {
+    const double weight = rotation[b] ? 1.0 : h;
+    const double* kb = x.k.data() + b * n;
+    for (std::size_t a = 0; a < n; ++a) sum[a] += std::abs(kb[a]) * weight;
   }
+  for (std::size_t a = 0; a < n; ++a)
+    if (x.eq[a] >= 0) force_roundoff_[x.eq[a]] += std::numeric_limits<double>::epsilon() * sum[a];
 }
 
 void System::add_element(std::size_t s, std::size_t e, ElementScratch& x, const Vector& d, const Vector& v,
@@ -342,7 +346,7 @@ void System::add_element(std::size_t s, std::size_t e, ElementScratch& x, const 
     force_magnitude_[eq] += std::abs(x.p[a]);
   }
   if (!coefficients) return;
-  add_stiffness_magnitude(s, e, x.eq, x.k);
+  add_stiffness_magnitude(s, e, x);
   add_element_matrix(s, e, x.eq, x.k.data(), set.velocity_dependent ? x.c.data() : nullptr, coefficients->stiffness,
                      coefficients->damping);
 }
@@ -469,6 +473,7 @@ void System::evaluate(double t, const Vector& d, const Vector& v, Vector& force,
       band_assembled_ = true;
       band_factored_ = false;
       inertia_taken = band_inertia_ != nullptr;
+      zero_far_entries();
     } else {
       start_jacobian(coefficients->mass);
     }
@@ -545,14 +550,14 @@ void System::add_force_provider(std::size_t c, double t, const Vector& d, const 
     force_magnitude_[eq] += std::abs(s.f[a]);
   }
   if (!coefficients) return;
-  if (band_solver_ != nullptr) {
+  if (band_solver_ != nullptr) {  // a controller's far entries (a tip sensed at the root) go to the border's slots
     const std::size_t acts = s.acts_eq.size();
     for (std::size_t b = 0; b < s.senses_eq.size(); ++b)
       for (std::size_t a = 0; a < acts; ++a) {
         const int row = s.acts_eq[a], column = s.senses_eq[b];
-        if (row >= 0 && column >= 0)
-          band_[band_offset(row, column)] -=
-              coefficients->stiffness * s.df_dd[b * acts + a] + coefficients->damping * s.df_dv[b * acts + a];
+        if (row < 0 || column < 0) continue;
+        double* entry = band_solver_->in_band(row, column) ? band_ + band_offset(row, column) : band_solver_->far_value(row, column);
+        *entry -= coefficients->stiffness * s.df_dd[b * acts + a] + coefficients->damping * s.df_dv[b * acts + a];
       }
     return;
   }
@@ -563,16 +568,39 @@ void System::add_force_provider(std::size_t c, double t, const Vector& d, const 
       values[slots[i]] -= coefficients->stiffness * s.df_dd[i] + coefficients->damping * s.df_dv[i];
 }
 
-SparseMatrix System::band_to_compressed(const double* band, std::ptrdiff_t stride, std::ptrdiff_t diagonal) const {
+SparseMatrix System::band_to_compressed(const double* band, std::ptrdiff_t stride, std::ptrdiff_t diagonal,
+                                        bool with_far_entries) const {
   const int n = size();
   const Bandwidth width = band_solver_->bandwidth();
+  const int far = with_far_entries ? band_solver_->far_count() : 0;
+  Eigen::VectorXi per_column = Eigen::VectorXi::Constant(n, width.lower + width.upper + 1);
+  for (int f = 0; f < far; ++f) ++per_column[band_solver_->far_column(f)];
   SparseMatrix out(n, n);
-  out.reserve(Eigen::VectorXi::Constant(n, width.lower + width.upper + 1));
+  out.reserve(per_column);
   for (int j = 0; j < n; ++j)
     for (int i = std::max(0, j - width.upper); i <= std::min(n - 1, j + width.lower); ++i)
       out.insert(i, j) = band[static_cast<std::ptrdiff_t>(j) * stride + diagonal + i - j];
+  for (int f = 0; f < far; ++f) out.insert(band_solver_->far_row(f), band_solver_->far_column(f)) = band_solver_->far_values()[f];
   out.makeCompressed();
   return out;
+}
+
+bool System::elements_fit_band(const BandedLuSolver& solver) const {
+  for (const auto& set : model_.element_sets)
+    for (std::size_t e = 0; e < set.elements.size(); ++e) {
+      const auto element_dofs = set.element_dofs(e);
+      for (DofId row : element_dofs)
+        for (DofId column : element_dofs) {
+          const int i = dofs_.equation(row), j = dofs_.equation(column);
+          if (i >= 0 && j >= 0 && !solver.in_band(i, j)) return false;
+        }
+    }
+  return true;
+}
+
+void System::zero_far_entries() {
+  double* far = band_solver_->far_values();
+  std::fill(far, far + band_solver_->far_count(), 0.0);
 }
 
 const SparseMatrix& System::jacobian() const {
@@ -580,13 +608,13 @@ const SparseMatrix& System::jacobian() const {
   if (!band_assembled_)
     throw Error("System::jacobian(): the band holds no assembled Newton matrix (none was assembled yet, or "
                 "factorize() has overwritten it with its factors)");
-  band_copy_ = band_to_compressed(band_, band_stride_, band_diagonal_);
+  band_copy_ = band_to_compressed(band_, band_stride_, band_diagonal_, true);
   return band_copy_;
 }
 
 const SparseMatrix& System::mass_matrix() const {
   if (band_solver_ == nullptr) return mass_;
-  if (mass_copy_.rows() != size()) mass_copy_ = band_to_compressed(mass_band_.data(), mass_width_, band_solver_->bandwidth().upper);
+  if (mass_copy_.rows() != size()) mass_copy_ = band_to_compressed(mass_band_.data(), mass_width_, band_solver_->bandwidth().upper, false);
   return mass_copy_;
 }
 
@@ -739,7 +767,7 @@ void System::evaluate_algorithmic(double t0, double t1, const Vector& d0, const 
         force_magnitude_[eq] += std::abs(x.p[a]);
       }
       if (!coefficients) continue;
-      add_stiffness_magnitude(s, e, x.eq, x.k);
+      add_stiffness_magnitude(s, e, x);
       add_element_matrix(s, e, x.eq, x.k.data(), nullptr, coefficients->stiffness, 0.0);
     }
   }

@@ -63,8 +63,10 @@ class System {
   /// throws strand::Error once factorize() has overwritten the band with its factors.
   const SparseMatrix& jacobian() const;
   /// True when the Newton matrix is assembled in the banded solver's band, not in a compressed
-  /// matrix: the solver is "banded" (asked for, or chosen by "auto") and the pattern has no
-  /// border equations. Saves the compressed matrix, its slot map and the copy into the band.
+  /// matrix: the solver is "banded" (asked for, or chosen by "auto") and every element's
+  /// entries lie in its band (a controller's far entries, such as a root torque from the tip's
+  /// motion, go to the border's slots of the solver). Saves the compressed matrix, its slot map
+  /// and the copy into the band.
   bool assembles_in_band() const { return band_solver_ != nullptr; }
   /// Numeric factorization of jacobian(); false when singular. With band assembly, each
   /// factorization needs an evaluate() with coefficients before it (Error otherwise).
@@ -143,6 +145,7 @@ class System {
     std::vector<double> d, v, p, k, c, m;
     std::vector<int> eq;        // the element's equations (-1: fixed), looked up once per element
     std::vector<double> d_end;  // d1 of an energy–momentum step
+    std::vector<double> row_sums;  // add_stiffness_magnitude's
   };
   struct ForceScratch {
     std::vector<int> acts_eq, senses_eq;
@@ -158,9 +161,9 @@ class System {
                        const MatrixCoefficients* coefficients);
   void add_element(std::size_t s, std::size_t e, ElementScratch& x, const Vector& d, const Vector& v,
                    Vector& force, const MatrixCoefficients* coefficients);
-  /// Adds ε Σ_b |k_ab|·h_b of element e of set s, whose equations are eq, to the per-equation
-  /// round-off (force_roundoff()).
-  void add_stiffness_magnitude(std::size_t s, std::size_t e, std::span<const int> eq, std::span<const double> k);
+  /// Adds ε Σ_b |k_ab|·h_b of element e of set s (its equations x.eq, its tangent x.k) to the
+  /// per-equation round-off (force_roundoff()).
+  void add_stiffness_magnitude(std::size_t s, std::size_t e, ElementScratch& x);
   /// x = 0 and ||x||, on the assembly threads for large x (the same bits for any threads ≥ 2).
   void zero(Vector& x) const;
   double norm(const Vector& x);
@@ -260,7 +263,12 @@ class System {
   void plan_column_starts();
   void start_column_ranges(std::size_t s, int block);
   /// The band's copy in compressed form: every entry of the band within the matrix.
-  SparseMatrix band_to_compressed(const double* band, std::ptrdiff_t stride, std::ptrdiff_t diagonal) const;
+  SparseMatrix band_to_compressed(const double* band, std::ptrdiff_t stride, std::ptrdiff_t diagonal,
+                                  bool with_far_entries) const;
+  /// True when every element's entries lie in the solver's band (the mass band then holds M;
+  /// only controllers reach the far entries).
+  bool elements_fit_band(const BandedLuSolver& solver) const;
+  void zero_far_entries();
   /// Position of entry (i, j) in band_.
   std::ptrdiff_t band_offset(int i, int j) const { return static_cast<std::ptrdiff_t>(j) * (band_stride_ - 1) + band_diagonal_ + i; }
   /// Adds stiffness·k + damping·c (c may be null) of element e of set s, whose equations are eq,

@@ -17,16 +17,15 @@ constexpr double kSingularPivotRatio = 1e-14;
 // A band of at most this many entries per nonzero needs no border (the beam's: 16 / 9).
 constexpr double kNarrowBandRatio = 3.0;
 
-// Every equation's interior position (its rank among the non-border equations), −1 for the border.
+// Every equation's own number, −1 for the border.
 std::vector<int> interior_positions(int n, const std::vector<int>& border) {
   std::vector<int> position(static_cast<std::size_t>(n), 0);
+  std::iota(position.begin(), position.end(), 0);
   for (int b : border) position[static_cast<std::size_t>(b)] = -1;
-  int next = 0;
-  for (int& p : position) p = p < 0 ? -1 : next++;
   return position;
 }
 
-// Bandwidths of the entries between interior equations, in interior positions.
+// Bandwidths of the entries between non-border equations.
 Bandwidth interior_bandwidth(const SparseMatrix& a, const std::vector<int>& position) {
   Bandwidth band;
   for (int j = 0; j < a.outerSize(); ++j) {
@@ -50,7 +49,7 @@ Bandwidth bandwidth_of(const SparseMatrix& a) {
 
 double BandStructure::storage(int size) const {
   const double k = static_cast<double>(border.size());
-  return (2.0 * band.lower + band.upper + 1.0) * (size - k) + 3.0 * k * size;
+  return (2.0 * band.lower + band.upper + 1.0) * size + 3.0 * k * size;
 }
 
 BandStructure band_structure_of(const SparseMatrix& a) {
@@ -105,73 +104,111 @@ void BandedLuSolver::analyze(const SparseMatrix& a) {
   border_ = structure.border;
   band_ = structure.band;
   const int k = static_cast<int>(border_.size());
-  interior_ = size_ - k;
-  position_.clear();
-  interior_equation_.clear();
-  if (k > 0) {
-    position_ = interior_positions(size_, border_);
-    for (int b = 0; b < k; ++b) position_[static_cast<std::size_t>(border_[static_cast<std::size_t>(b)])] = interior_ + b;
-    interior_equation_.resize(static_cast<std::size_t>(interior_));
-    for (int i = 0; i < size_; ++i)
-      if (position_[static_cast<std::size_t>(i)] < interior_) interior_equation_[static_cast<std::size_t>(position_[static_cast<std::size_t>(i)])] = i;
-  }
-  const std::size_t border_block = static_cast<std::size_t>(k) * static_cast<std::size_t>(interior_);
+  border_index_.assign(k > 0 ? static_cast<std::size_t>(size_) : 0, -1);
+  for (int b = 0; b < k; ++b) border_index_[static_cast<std::size_t>(border_[static_cast<std::size_t>(b)])] = b;
+  far_row_.clear();
+  far_column_.clear();
+  far_key_.clear();
+  for (int j = 0; j < size_; ++j)
+    for (SparseMatrix::InnerIterator it(a, j); it; ++it)
+      if (!in_band(static_cast<int>(it.row()), j)) {
+        far_row_.push_back(static_cast<int>(it.row()));
+        far_column_.push_back(j);
+        far_key_.push_back(static_cast<long long>(j) * size_ + it.row());
+      }
+  far_values_.assign(far_row_.size(), 0.0);
+  const std::size_t border_block = static_cast<std::size_t>(k) * static_cast<std::size_t>(size_);
+  z_.assign(border_block, 0.0);
   w_.assign(border_block, 0.0);
-  a21_.assign(border_block, 0.0);
   schur_.setZero(k, k);
-  z_.setZero(k);
+  border_rhs_.setZero(k);
   x2_.setZero(k);
-  y_.assign(k > 0 ? static_cast<std::size_t>(interior_) : 0, 0.0);
   kv_ = band_.upper + band_.lower;
   ld_ = static_cast<std::size_t>(kv_ + band_.lower + 1);
-  lu_.assign(ld_ * static_cast<std::size_t>(interior_), 0.0);
-  pivot_row_.assign(static_cast<std::size_t>(interior_), 0);
-  inverse_pivot_.assign(static_cast<std::size_t>(interior_), 0.0);
+  lu_.assign(ld_ * static_cast<std::size_t>(size_), 0.0);
+  pivot_row_.assign(static_cast<std::size_t>(size_), 0);
+  inverse_pivot_.assign(static_cast<std::size_t>(size_), 0.0);
+  pattern_ = k > 0 ? a : SparseMatrix();
+  saved_band_.clear();
+  saved_far_.clear();
 }
 
-void BandedLuSolver::load_column(const SparseMatrix& a, int r) {
-  double* column = &lu_[static_cast<std::size_t>(r) * ld_];
-  std::fill(column, column + ld_, 0.0);
-  if (border_.empty()) {
-    for (int k = a.outerIndexPtr()[r]; k < a.outerIndexPtr()[r + 1]; ++k) at(a.innerIndexPtr()[k], r) = a.valuePtr()[k];
-    return;
-  }
-  const int j = interior_equation_[static_cast<std::size_t>(r)];
-  for (int k = a.outerIndexPtr()[j]; k < a.outerIndexPtr()[j + 1]; ++k) {
-    const int p = position_[static_cast<std::size_t>(a.innerIndexPtr()[k])];
-    if (p < interior_)
-      at(p, r) = a.valuePtr()[k];
-    else
-      a21_[static_cast<std::size_t>(p - interior_) * static_cast<std::size_t>(interior_) + static_cast<std::size_t>(r)] = a.valuePtr()[k];
-  }
+double* BandedLuSolver::far_value(int i, int j) {
+  const long long key = static_cast<long long>(j) * size_ + i;
+  const auto it = std::lower_bound(far_key_.begin(), far_key_.end(), key);
+  return it != far_key_.end() && *it == key ? &far_values_[static_cast<std::size_t>(it - far_key_.begin())] : nullptr;
 }
 
-void BandedLuSolver::load_border_columns(const SparseMatrix& a) {
+void BandedLuSolver::load(const SparseMatrix& a) {
+  std::fill(lu_.begin(), lu_.end(), 0.0);
+  std::size_t f = 0;
+  for (int j = 0; j < size_; ++j)
+    for (int p = a.outerIndexPtr()[j]; p < a.outerIndexPtr()[j + 1]; ++p) {
+      const int i = a.innerIndexPtr()[p];
+      if (in_band(i, j)) {
+        at(i, j) = a.valuePtr()[p];
+        continue;
+      }
+      if (f == far_row_.size() || far_row_[f] != i || far_column_[f] != j)
+        throw Error("banded: factorize got a matrix whose pattern differs from the analyzed one");
+      far_values_[f++] = a.valuePtr()[p];
+    }
+}
+
+void BandedLuSolver::extract_border(double* y) {
+  const int n = size_, kl = band_.lower, ku = band_.upper;
+  std::fill(z_.begin(), z_.end(), 0.0);
   std::fill(w_.begin(), w_.end(), 0.0);
-  std::fill(a21_.begin(), a21_.end(), 0.0);
   schur_.setZero();
+  const auto index = [&](int equation) { return border_index_[static_cast<std::size_t>(equation)]; };
   for (std::size_t b = 0; b < border_.size(); ++b) {
-    const int j = border_[b];
-    for (int k = a.outerIndexPtr()[j]; k < a.outerIndexPtr()[j + 1]; ++k) {
-      const int p = position_[static_cast<std::size_t>(a.innerIndexPtr()[k])];
-      if (p < interior_)
-        w_[b * static_cast<std::size_t>(interior_) + static_cast<std::size_t>(p)] = a.valuePtr()[k];
+    const int q = border_[b];
+    double* a12 = &z_[b * static_cast<std::size_t>(n)];
+    double* a21 = &w_[b * static_cast<std::size_t>(n)];
+    for (int i = std::max(0, q - ku); i <= std::min(n - 1, q + kl); ++i) {  // column q: A12 and A22
+      double& entry = at(i, q);
+      if (index(i) >= 0)
+        schur_(index(i), static_cast<Eigen::Index>(b)) += entry;
       else
-        schur_(p - interior_, static_cast<Eigen::Index>(b)) = a.valuePtr()[k];
+        a12[i] = entry;
+      entry = 0.0;
+    }
+    for (int c = std::max(0, q - kl); c <= std::min(n - 1, q + ku); ++c) {  // row q: A21 (A22 went with its column)
+      if (index(c) >= 0) continue;
+      double& entry = at(q, c);
+      a21[c] = entry;
+      entry = 0.0;
+    }
+    at(q, q) = 1.0;
+    if (y != nullptr) {
+      border_rhs_[static_cast<Eigen::Index>(b)] = y[q];
+      y[q] = 0.0;
     }
   }
+  for (std::size_t f = 0; f < far_row_.size(); ++f) {  // every far entry is in a border row or column
+    const int r = far_row_[f], c = far_column_[f];
+    const double v = far_values_[f];
+    if (index(c) >= 0 && index(r) >= 0)
+      schur_(index(r), index(c)) += v;
+    else if (index(c) >= 0)
+      z_[static_cast<std::size_t>(index(c)) * static_cast<std::size_t>(n) + static_cast<std::size_t>(r)] = v;
+    else
+      w_[static_cast<std::size_t>(index(r)) * static_cast<std::size_t>(n) + static_cast<std::size_t>(c)] = v;
+  }
 }
 
-bool BandedLuSolver::factor_band(const SparseMatrix* a, double* y) {
-  const int n = interior_, kl = band_.lower, ku = band_.upper;
-  // Columns enter the band just before the first elimination step that can reach them
-  // (step j updates columns up to j + kv), so each is copied while it is still in cache.
-  if (a != nullptr)
-    for (int c = 0; c < std::min(kv_, n); ++c) load_column(*a, c);
+bool BandedLuSolver::factor_band(double* y) {
+  const int n = size_, kl = band_.lower, ku = band_.upper;
+  const std::size_t k = border_.size();
+  const std::size_t stride = static_cast<std::size_t>(n);
   int farthest_pivot = 0;
   int last_column = 0;  // the last column the row interchanges so far reach (ju in dgbtf2)
   for (int j = 0; j < n; ++j) {
-    if (a != nullptr && j + kv_ < n) load_column(*a, j + kv_);
+    if (k > 0 && border_index_[static_cast<std::size_t>(j)] >= 0) {  // a unit row and column: nothing to eliminate
+      pivot_row_[static_cast<std::size_t>(j)] = j;
+      inverse_pivot_[static_cast<std::size_t>(j)] = 1.0;
+      continue;
+    }
     const int below = std::min(kl, n - 1 - j);  // subdiagonal entries of column j
     double* column = &at(j, j);                // column[r] = A(j + r, j)
     int pivot = 0;
@@ -187,13 +224,28 @@ bool BandedLuSolver::factor_band(const SparseMatrix* a, double* y) {
     if (pivot != 0) {  // swap rows j and j + pivot in columns j..last_column
       for (int c = j; c <= last_column; ++c) std::swap(at(j, c), at(j + pivot, c));
       if (y != nullptr) std::swap(y[j], y[j + pivot]);
+      for (std::size_t b = 0; b < k; ++b) std::swap(z_[b * stride + j], z_[b * stride + j + pivot]);
     }
     const double inverse = 1.0 / u;
     inverse_pivot_[static_cast<std::size_t>(j)] = inverse;
+    if (k > 0) {  // Uᵀ W = A21ᵀ, row j: U's column j is complete now (rows above j are final)
+      const int above = std::min(j, ku + farthest_pivot);
+      const double* u_column = column - above;  // u_column[s] = U(j − above + s, j)
+      for (std::size_t b = 0; b < k; ++b) {
+        double* wb = &w_[b * stride + static_cast<std::size_t>(j - above)];
+        double sum = wb[above];
+        for (int s = 0; s < above; ++s) sum -= u_column[s] * wb[s];
+        wb[above] = sum * inverse;
+      }
+    }
     if (below == 0) continue;
     for (int r = 1; r <= below; ++r) column[r] *= inverse;  // the multipliers L(j + r, j)
     if (y != nullptr)
       for (int r = 1; r <= below; ++r) y[j + r] -= column[r] * y[j];
+    for (std::size_t b = 0; b < k; ++b) {  // Z = L⁻¹ P A12
+      double* zb = &z_[b * stride];
+      for (int r = 1; r <= below; ++r) zb[j + r] -= column[r] * zb[j];
+    }
     for (int c = j + 1; c <= last_column; ++c) {
       double* target = &at(j, c);  // target[r] = A(j + r, c)
       const double f = target[0];
@@ -207,14 +259,59 @@ bool BandedLuSolver::factor_band(const SparseMatrix* a, double* y) {
   return true;
 }
 
-bool BandedLuSolver::factor_with_fallback(const SparseMatrix& a) {
+bool BandedLuSolver::factor_with_fallback(const SparseMatrix* original) {
   // UMFPACK factors every matrix afresh: the solver stays without state between factorizations.
+  if (original == nullptr) {  // A as assembled: its values in the pattern's order
+    double* values = pattern_.valuePtr();
+    std::size_t f = 0;
+    for (int j = 0; j < size_; ++j)
+      for (int p = pattern_.outerIndexPtr()[j]; p < pattern_.outerIndexPtr()[j + 1]; ++p) {
+        const int i = pattern_.innerIndexPtr()[p];
+        values[p] = in_band(i, j) ? saved_band_[static_cast<std::size_t>(j) * ld_ + static_cast<std::size_t>(kv_ + i - j)]
+                                  : saved_far_[f++];
+      }
+    original = &pattern_;
+  }
   if (!fallback_) {
     fallback_ = std::make_unique<UmfpackSolver>();
-    fallback_->analyze(a);
+    fallback_->analyze(*original);
   }
-  use_fallback_ = fallback_->factorize(a);
+  use_fallback_ = fallback_->factorize(*original);
   factorized_ = use_fallback_;
+  return factorized_;
+}
+
+bool BandedLuSolver::factor_loaded(const SparseMatrix* original, double* y) {
+  factorized_ = false;
+  use_fallback_ = false;
+  smallest_pivot_ = INFINITY;
+  largest_pivot_ = 0.0;
+  if (!bordered()) {
+    factorized_ = factor_band(y) && smallest_pivot_ / largest_pivot_ >= kSingularPivotRatio;
+    return factorized_;
+  }
+  extract_border(y);
+  if (!factor_band(y)) return factor_with_fallback(original);
+  if (largest_pivot_ > 0.0 && smallest_pivot_ / largest_pivot_ < kSingularPivotRatio) return factor_with_fallback(original);
+  const Eigen::Index k = static_cast<Eigen::Index>(border_.size());
+  const std::size_t n = static_cast<std::size_t>(size_);
+  for (Eigen::Index c = 0; c < k; ++c)  // S = A22 − Wᵀ Z
+    for (Eigen::Index r = 0; r < k; ++r) {
+      const double* w = &w_[static_cast<std::size_t>(r) * n];
+      const double* z = &z_[static_cast<std::size_t>(c) * n];
+      double sum = 0.0;
+      for (std::size_t i = 0; i < n; ++i) sum += w[i] * z[i];
+      schur_(r, c) -= sum;
+    }
+  if (!schur_.allFinite()) return false;
+  schur_lu_.compute(schur_);
+  for (Eigen::Index i = 0; i < k; ++i) {
+    const double u = std::abs(schur_lu_.matrixLU()(i, i));
+    if (u == 0.0) return false;
+    smallest_pivot_ = std::min(smallest_pivot_, u);
+    largest_pivot_ = std::max(largest_pivot_, u);
+  }
+  factorized_ = smallest_pivot_ / largest_pivot_ >= kSingularPivotRatio;
   return factorized_;
 }
 
@@ -222,53 +319,30 @@ bool BandedLuSolver::factorize(const SparseMatrix& a) {
   if (size_ < 0) throw Error("banded: factorize called before analyze");
   if (a.rows() != size_ || a.cols() != size_ || a.nonZeros() != nonzeros_ || !a.isCompressed())
     throw Error("banded: factorize got a matrix whose pattern differs from the analyzed one");
-  factorized_ = false;
-  use_fallback_ = false;
-  smallest_pivot_ = INFINITY;
-  largest_pivot_ = 0.0;
-  const bool bordered = !border_.empty();
-  if (bordered) load_border_columns(a);
-  if (!factor_band(&a)) return bordered && factor_with_fallback(a);
-  if (bordered) {
-    if (interior_ > 0 && smallest_pivot_ / largest_pivot_ < kSingularPivotRatio) return factor_with_fallback(a);
-    const std::size_t m = static_cast<std::size_t>(interior_);
-    const Eigen::Index k = static_cast<Eigen::Index>(border_.size());
-    for (Eigen::Index b = 0; b < k; ++b) band_solve(&w_[static_cast<std::size_t>(b) * m]);  // W = A11⁻¹ A12
-    for (Eigen::Index c = 0; c < k; ++c)  // S = A22 − A21 W
-      for (Eigen::Index r = 0; r < k; ++r) {
-        const double* row = &a21_[static_cast<std::size_t>(r) * m];
-        const double* column = &w_[static_cast<std::size_t>(c) * m];
-        double sum = 0.0;
-        for (std::size_t i = 0; i < m; ++i) sum += row[i] * column[i];
-        schur_(r, c) -= sum;
-      }
-    if (!schur_.allFinite()) return false;
-    schur_lu_.compute(schur_);
-    for (Eigen::Index i = 0; i < k; ++i) {
-      const double u = std::abs(schur_lu_.matrixLU()(i, i));
-      if (u == 0.0) return false;
-      smallest_pivot_ = std::min(smallest_pivot_, u);
-      largest_pivot_ = std::max(largest_pivot_, u);
-    }
-  }
-  factorized_ = smallest_pivot_ / largest_pivot_ >= kSingularPivotRatio;
-  return factorized_;
+  load(a);
+  return factor_loaded(&a, nullptr);
 }
 
 bool BandedLuSolver::factorize_assembled(const Vector* b, Vector* x) {
-  if (!band_assembly_possible()) throw Error("banded: factorize_assembled needs an analyzed matrix without a border");
+  if (size_ < 0) throw Error("banded: factorize_assembled called before analyze");
   if (b != nullptr && b->size() != size_) throw Error("banded: right-hand side has the wrong size");
-  use_fallback_ = false;
-  smallest_pivot_ = INFINITY;
-  largest_pivot_ = 0.0;
+  if (bordered()) {  // the fallback's copy: factoring overwrites the assembled values
+    saved_band_ = lu_;
+    saved_far_ = far_values_;
+  }
   if (b != nullptr) *x = *b;
-  factorized_ = factor_band(nullptr, b != nullptr ? x->data() : nullptr) && smallest_pivot_ / largest_pivot_ >= kSingularPivotRatio;
-  if (factorized_ && b != nullptr) back_substitute(x->data());
-  return factorized_;
+  const bool ok = factor_loaded(nullptr, b != nullptr ? x->data() : nullptr);
+  if (ok && b != nullptr) {
+    if (use_fallback_)
+      fallback_->solve(*b, *x);
+    else
+      finish_solve(x->data());
+  }
+  return ok;
 }
 
-void BandedLuSolver::band_solve(double* y) const {
-  const int n = interior_, kl = band_.lower;
+void BandedLuSolver::forward_substitute(double* y) const {
+  const int n = size_, kl = band_.lower;
   for (int j = 0; j < n; ++j) {  // L y = P b, interchanges applied as they were made
     const int p = pivot_row_[static_cast<std::size_t>(j)];
     if (p != j) std::swap(y[p], y[j]);
@@ -276,11 +350,30 @@ void BandedLuSolver::band_solve(double* y) const {
     const double* column = &at(j, j);
     for (int r = 1; r <= below; ++r) y[j + r] -= column[r] * y[j];
   }
+}
+
+void BandedLuSolver::finish_solve(double* y) {
+  const std::size_t k = border_.size(), n = static_cast<std::size_t>(size_);
+  if (k > 0) {  // x2 = S⁻¹ (b2 − Wᵀ y), y −= Z x2
+    for (std::size_t c = 0; c < k; ++c) {
+      const double* w = &w_[c * n];
+      double sum = 0.0;
+      for (std::size_t i = 0; i < n; ++i) sum += w[i] * y[i];
+      border_rhs_[static_cast<Eigen::Index>(c)] -= sum;
+    }
+    x2_ = schur_lu_.solve(border_rhs_);
+    for (std::size_t c = 0; c < k; ++c) {
+      const double* z = &z_[c * n];
+      const double xc = x2_[static_cast<Eigen::Index>(c)];
+      for (std::size_t i = 0; i < n; ++i) y[i] -= z[i] * xc;
+    }
+  }
   back_substitute(y);
+  for (std::size_t c = 0; c < k; ++c) y[border_[c]] = x2_[static_cast<Eigen::Index>(c)];
 }
 
 void BandedLuSolver::back_substitute(double* y) const {
-  const int n = interior_;
+  const int n = size_;
   for (int j = n - 1; j >= 0; --j) {  // U x = y by columns; U has upper bandwidth u_upper ≤ kv
     const double* column = &at(j, j);  // column[-s] = U(j − s, j)
     const double xj = y[j] * inverse_pivot_[static_cast<std::size_t>(j)];
@@ -299,31 +392,13 @@ void BandedLuSolver::solve(const Vector& b, Vector& x) {
     fallback_->solve(b, x);
     return;
   }
-  if (border_.empty()) {
-    x = b;
-    band_solve(x.data());
-    return;
+  x = b;
+  for (std::size_t c = 0; c < border_.size(); ++c) {
+    border_rhs_[static_cast<Eigen::Index>(c)] = x[border_[c]];
+    x[border_[c]] = 0.0;
   }
-  // [A11 A12; A21 A22] [x1; x2] = [b1; b2]: y = A11⁻¹ b1, S x2 = b2 − A21 y, x1 = y − W x2.
-  const std::size_t m = static_cast<std::size_t>(interior_);
-  const std::size_t k = border_.size();
-  for (std::size_t r = 0; r < m; ++r) y_[r] = b[interior_equation_[r]];
-  band_solve(y_.data());
-  for (std::size_t c = 0; c < k; ++c) {
-    const double* row = &a21_[c * m];
-    double sum = 0.0;
-    for (std::size_t r = 0; r < m; ++r) sum += row[r] * y_[r];
-    z_[static_cast<Eigen::Index>(c)] = b[border_[c]] - sum;
-  }
-  x2_ = schur_lu_.solve(z_);
-  for (std::size_t c = 0; c < k; ++c) {
-    const double* column = &w_[c * m];
-    const double xc = x2_[static_cast<Eigen::Index>(c)];
-    for (std::size_t r = 0; r < m; ++r) y_[r] -= column[r] * xc;
-  }
-  x.resize(size_);
-  for (std::size_t r = 0; r < m; ++r) x[interior_equation_[r]] = y_[r];
-  for (std::size_t c = 0; c < k; ++c) x[border_[c]] = x2_[static_cast<Eigen::Index>(c)];
+  forward_substitute(x.data());
+  finish_solve(x.data());
 }
 
 }  // namespace strand

@@ -211,15 +211,16 @@ TEST(Restart, FromTheMiddleOfAStepCut) {
 }
 
 TEST(Restart, APerturbedStateGivesOtherNumbers) {
-  // The comparison above is of full-precision data: one ulp in one displacement of the
-  // checkpoint changes probes.csv.
+  // The comparison above is of full-precision data: a relative 1e-12 in one displacement of
+  // the checkpoint changes probes.csv. (A single ulp may not: the predictor d + Δt v + ... can
+  // round it away, depending on the last bits of the state.)
   const fs::path full = fresh_dir("perturbed");
   ASSERT_EQ(test::run_strand("run " + kClosedLoop + " --out " + full.string() + " --checkpoint-every 10 --checkpoint-keep 0 --quiet").code, 0);
   const std::vector<fs::path> all = checkpoints_in(full);
   ASSERT_GE(all.size(), 3u);
   const fs::path from = middle(all);
   Checkpoint c = read_checkpoint(from);
-  c.loop.state.d[c.loop.state.d.size() - 1] = std::nextafter(c.loop.state.d[c.loop.state.d.size() - 1], 1e300);
+  c.loop.state.d[c.loop.state.d.size() - 1] *= 1.0 + 1e-12;
   write_checkpoint(from, c);
   const Runs r = restart_in_copy(full, from, kClosedLoop, "perturbed", 10);
   ASSERT_EQ(r.restarted.code, 0) << r.restarted.output;

@@ -358,6 +358,44 @@ TEST(BandAssembly, GivesTheCompressedMatrixsValuesAndSolutionToTheBit) {
   }
 }
 
+// A chain whose root rotation (equation 2) a controller drives from the tip's motion, as the
+// slewing controller does: a band with that one border equation. The band, with the
+// controller's far entries in the border's slots, holds the compressed matrix's values to the
+// bit, and factors to KLU's solution to round-off.
+TEST(BandAssembly, TakesAControllersFarEntriesIntoTheBorder) {
+  Model model = random_chain(300, 8u, 0);
+  std::mt19937 rng(4u);
+  const DofId root = model.dof(0, "rz");
+  const std::vector<DofId> tip = {model.dof(300, "ux"), model.dof(300, "uy"), model.dof(300, "rz")};
+  model.forces.push_back({"root", "test", false,
+                          PluginPtr<Controller>(std::make_unique<RandomLinearController>(std::vector<DofId>{root},
+                                                                                         std::vector<DofId>{root, tip[0], tip[1], tip[2]}, rng),
+                                                nullptr)});
+  const MatrixCoefficients coef{1.0, 0.3, 0.2};
+  System compressed(model, "klu"), band(model, "banded");
+  ASSERT_TRUE(band.assembles_in_band());
+  const auto& banded = dynamic_cast<const BandedLuSolver&>(band.solver());
+  ASSERT_EQ(banded.border().size(), 1u);
+  EXPECT_EQ(band.dofs().dof(banded.border()[0]), root);
+  const int n = band.size();
+  std::uniform_real_distribution<double> u(-1, 1);
+  Vector d(n), v(n), force_compressed, force_band;
+  for (int i = 0; i < n; ++i) d[i] = u(rng), v[i] = u(rng);
+  compressed.evaluate(0.0, d, v, force_compressed, &coef);
+  band.evaluate(0.0, d, v, force_band, &coef);
+  EXPECT_TRUE(force_band == force_compressed);
+  const SparseMatrix difference = band.jacobian() - compressed.jacobian();
+  EXPECT_EQ(difference.cwiseAbs().sum(), 0.0);
+  const Vector b = Vector::LinSpaced(n, -1.0, 2.0);
+  Vector x_klu, x_band;
+  ASSERT_TRUE(compressed.factorize_and_solve(b, x_klu));
+  ASSERT_TRUE(band.factorize_and_solve(b, x_band));
+  EXPECT_LT((x_band - x_klu).norm(), 1e-11 * x_klu.norm());
+  // Assembled again, the far slots start from zero: the same matrix, not twice the controller.
+  band.evaluate(0.0, d, v, force_band, &coef);
+  EXPECT_EQ((band.jacobian() - compressed.jacobian()).cwiseAbs().sum(), 0.0);
+}
+
 // With accelerations, evaluate() takes the inertia in the same pass: F − P − M a as
 // subtract_mass_times gives it, to round-off (the sums are taken in another order).
 TEST(BandAssembly, TakesTheInertiaWithTheMassBand) {

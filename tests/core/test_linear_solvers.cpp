@@ -474,6 +474,61 @@ TEST(BandedLuSolver, FactorsBorderedBandsLikeDenseLu) {
   }
 }
 
+// What a System with band assembly does: A's entries written straight into the band and the
+// far slots (every other band value zero).
+void assemble_in_band(BandedLuSolver& banded, const SparseMatrix& a) {
+  ASSERT_TRUE(banded.band_assembly_possible());
+  double* band = banded.band_values();
+  std::fill(band, band + banded.band_stride() * static_cast<std::size_t>(a.cols()), 0.0);
+  for (int j = 0; j < a.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator it(a, j); it; ++it) {
+      const int i = static_cast<int>(it.row());
+      if (banded.in_band(i, j)) {
+        band[static_cast<std::size_t>(j) * banded.band_stride() + static_cast<std::size_t>(banded.band_diagonal() + i - j)] = it.value();
+      } else {
+        double* far = banded.far_value(i, j);
+        ASSERT_NE(far, nullptr) << "entry (" << i << ", " << j << ") is in neither the band nor a far slot";
+        *far = it.value();
+      }
+    }
+}
+
+// The same bordered matrices assembled in place: the border moved out of the band, its Schur
+// complement formed in the forward pass, and one back substitution; as the copying path to
+// round-off, and with the forward substitution fused into the elimination.
+TEST(BandedLuSolver, FactorsBorderedBandsAssembledInPlace) {
+  for (int nodes : {3, 11, 200}) {
+    SCOPED_TRACE("nodes = " + std::to_string(nodes));
+    SparseMatrix a = chain_pattern(nodes, true);
+    fill_diagonally_dominant(a, 14u + nodes);
+    for (int k = 0; k < a.outerSize(); ++k)
+      if (k % 3 == 1) a.coeffRef(k, k) *= 1e-3;
+    BandedLuSolver banded, copying;
+    banded.analyze(a);
+    copying.analyze(a);
+    if (nodes > 3) {
+      EXPECT_EQ(banded.border(), std::vector<int>{2});
+      EXPECT_GT(banded.far_count(), 0);
+    }
+    EXPECT_EQ(banded.far_value(0, 0), nullptr);  // in the band
+    const Vector b = random_vector(static_cast<int>(a.rows()), 19u);
+    const Vector reference = Matrix(a).partialPivLu().solve(b);
+    assemble_in_band(banded, a);
+    Vector x;
+    ASSERT_TRUE(banded.factorize_assembled(&b, &x));
+    EXPECT_FALSE(banded.used_fallback());
+    EXPECT_LT((x - reference).norm() / reference.norm(), 1e-11);
+    EXPECT_LT(relative_residual(a, x, b), 1e-12);
+    Vector again;
+    banded.solve(b, again);  // the factors stay: a solve gives the fused solve's bits
+    EXPECT_TRUE(again == x);
+    ASSERT_TRUE(copying.factorize(a));
+    Vector copied;
+    copying.solve(b, copied);
+    EXPECT_TRUE(copied == x) << "the copy into the band and the assembly in it factor the same values";
+  }
+}
+
 // A hinge held only by its border equation: A11 (the border removed) is singular, A is not.
 TEST(BandedLuSolver, FallsBackWhenOnlyTheBorderMakesTheMatrixRegular) {
   const int n = 40;
@@ -492,10 +547,21 @@ TEST(BandedLuSolver, FallsBackWhenOnlyTheBorderMakesTheMatrixRegular) {
   banded.analyze(a);
   ASSERT_EQ(banded.border().size(), 1u);
   ASSERT_TRUE(banded.factorize(a));
+  EXPECT_TRUE(banded.used_fallback());
   const Vector b = random_vector(n, 3u);
   Vector x;
   banded.solve(b, x);
   EXPECT_LT(relative_residual(a, x, b), 1e-12);
+  // Assembled in place: the fallback takes the values as they were assembled, which the
+  // factorization has overwritten in the band.
+  assemble_in_band(banded, a);
+  Vector fused;
+  ASSERT_TRUE(banded.factorize_assembled(&b, &fused));
+  EXPECT_TRUE(banded.used_fallback());
+  EXPECT_LT(relative_residual(a, fused, b), 1e-12);
+  Vector again;
+  banded.solve(b, again);
+  EXPECT_LT(relative_residual(a, again, b), 1e-12);
 }
 
 }  // namespace

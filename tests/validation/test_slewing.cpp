@@ -305,15 +305,16 @@ namespace strand {
 namespace {
 
 // The controller couples the root rotation to the tip: "auto" factors the Newton matrix by the
-// banded LU with that one equation as its border (block LU through the Schur complement). The
-// run is KLU's to round-off, through the maneuver and the vibration after it.
+// banded LU with that one equation as its border (block LU through the Schur complement), and
+// the System assembles it in the band, the controller's far entries in the border's slots. The
+// run is KLU's (a compressed matrix) to round-off, through the maneuver and the vibration after it.
 TEST(SlewingClosedLoop, BorderedBandedSolverGivesKlusRun) {
   Scenario sc = load(kClosedLoop);
   System probe_system(sc.model, sc.run.solver);
   const auto& banded = dynamic_cast<const BandedLuSolver&>(probe_system.solver());
   ASSERT_EQ(banded.border().size(), 1u);
   EXPECT_EQ(probe_system.dofs().dof(banded.border()[0]), sc.model.dof(0, "rz")) << "the root rotation";
-  EXPECT_FALSE(probe_system.assembles_in_band());  // a border: the compressed matrix is kept
+  EXPECT_TRUE(probe_system.assembles_in_band());
 
   const History klu = run(kClosedLoop, {"run.solver=klu"}), bordered = run(kClosedLoop);
   ASSERT_EQ(klu.rows.size(), bordered.rows.size());
