@@ -346,7 +346,7 @@ void System::add_element(std::size_t s, std::size_t e, ElementScratch& x, const 
     force_magnitude_[eq] += std::abs(x.p[a]);
   }
   if (!coefficients) return;
-  add_stiffness_magnitude(s, e, x);
+  if (measure_roundoff_) add_stiffness_magnitude(s, e, x);
   add_element_matrix(s, e, x.eq, x.k.data(), set.velocity_dependent ? x.c.data() : nullptr, coefficients->stiffness,
                      coefficients->damping);
 }
@@ -461,8 +461,9 @@ void System::evaluate(double t, const Vector& d, const Vector& v, Vector& force,
   zero(force);
   zero(force_magnitude_);
   bool inertia_taken = false;
+  measure_roundoff_ = coefficients != nullptr && !roundoff_held_;
+  if (measure_roundoff_) zero(force_roundoff_);
   if (coefficients) {
-    zero(force_roundoff_);
     if (band_solver_ != nullptr) {
       // Band columns started as the elements first reach them (start_band_columns), on one
       // thread with the inertia; on threads by each block (plan_column_starts), the inertia after.
@@ -490,7 +491,7 @@ void System::evaluate(double t, const Vector& d, const Vector& v, Vector& force,
   add_prescribed_inertia(force);
   if (accelerations != nullptr && !inertia_taken) subtract_mass_times(*accelerations, force);
   force_magnitude_norm_ = norm(force_magnitude_);
-  if (coefficients) force_roundoff_norm_ = norm(force_roundoff_);
+  if (measure_roundoff_) force_roundoff_norm_ = norm(force_roundoff_);
 }
 
 // On threads ≥ 2, large vectors are cleared and their norms summed by the threads too (else a

@@ -56,6 +56,11 @@ class System {
   /// makes (strains are measured from 1: ε·EA near rest, where Σ|p| is small, and growing like
   /// √n with the number of equations). Newton uses it to tell a residual it cannot reduce.
   double force_roundoff() const { return force_roundoff_norm_; }
+  /// While held, evaluate() keeps force_roundoff() as it is instead of measuring it again (the
+  /// sum over every element's tangent is a tenth of an evaluation): a Newton iteration measures
+  /// it at its predictor and holds it for the iterates of the step, whose tangents differ from
+  /// the predictor's by the step's increment (the yardstick is an order of magnitude).
+  void hold_force_roundoff(bool hold) { roundoff_held_ = hold; }
 
   /// The Newton matrix of the last evaluate() with coefficients. When the System assembles
   /// straight into the banded solver's band (assembles_in_band()), this is a copy of the band
@@ -226,6 +231,8 @@ class System {
   BandedLuSolver* band_solver_ = nullptr;
   double* band_ = nullptr;
   std::ptrdiff_t band_stride_ = 0, band_diagonal_ = 0;
+  bool roundoff_held_ = false;
+  bool measure_roundoff_ = false;  // this evaluate() sums the yardstick (coefficients, not held)
   bool band_assembled_ = false;
   bool band_factored_ = false;  // the band holds the last factorization's factors
   mutable SparseMatrix band_copy_;

@@ -7,7 +7,7 @@
 //
 // the convergence test (residual ratio, ||R|| below the round-off floor, or a round-off
 // plateau: a full update that does not halve an ||R|| already near the internal forces'
-// round-off, System::force_roundoff()), the
+// round-off, System::force_roundoff(), measured at the predictor and held for the step), the
 // backtracking line search on ||R|| (λ halved while the full update does not decrease
 // ||R||), the iteration limit and the StepReport. Header-only, no allocation: the residual
 // and the correction are the caller's vectors, sized in start().
@@ -63,8 +63,15 @@ StepReport solve_newton(System& system, const NewtonSettings& s, const Vector& r
                         Residual&& residual, Move&& move) {
   StepReport report;
   report.residual_norms.reserve(static_cast<std::size_t>(s.max_iterations) + 1);
-  double norm = residual();
+  double norm = residual();  // measures the round-off yardstick, held for the step's iterates
   report.residual_norms.push_back(norm);
+  struct HeldRoundoff {
+    System& system;
+    explicit HeldRoundoff(System& s) : system(s) { system.hold_force_roundoff(true); }
+    ~HeldRoundoff() { system.hold_force_roundoff(false); }
+    HeldRoundoff(const HeldRoundoff&) = delete;
+    HeldRoundoff& operator=(const HeldRoundoff&) = delete;
+  } held(system);
   for (int i = 0;; ++i) {
     if (!std::isfinite(norm)) {
       report.message = "the residual became NaN or infinite (||R||: " + residual_history(report.residual_norms) + ")";

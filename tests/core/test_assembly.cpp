@@ -396,6 +396,34 @@ TEST(BandAssembly, TakesAControllersFarEntriesIntoTheBorder) {
   EXPECT_EQ((band.jacobian() - compressed.jacobian()).cwiseAbs().sum(), 0.0);
 }
 
+// The round-off yardstick is measured by an evaluate() with the tangent, unless held: then it
+// keeps the value measured before (Newton holds its predictor's). The random elements are
+// linear, so the yardstick is the same at every state: holding is seen before the first
+// measurement, which a held evaluation does not make.
+TEST(ForceRoundoff, IsMeasuredWithTheTangentUnlessHeld) {
+  Model model = random_chain(40, 9u, 0);
+  const MatrixCoefficients coef{1.0, 0.1, 0.01};
+  for (const char* solver : {"klu", "banded"}) {
+    SCOPED_TRACE(solver);
+    System system(model, solver);
+    const int n = system.size();
+    const Vector d = Vector::Constant(n, 0.1), v = Vector::Zero(n);
+    Vector force;
+    system.hold_force_roundoff(true);
+    system.evaluate(0.0, d, v, force, &coef);
+    EXPECT_EQ(system.force_roundoff(), 0.0);
+    system.hold_force_roundoff(false);
+    system.evaluate(0.0, d, v, force);  // without the tangent: not measured either
+    EXPECT_EQ(system.force_roundoff(), 0.0);
+    system.evaluate(0.0, d, v, force, &coef);
+    const double measured = system.force_roundoff();
+    EXPECT_GT(measured, 0.0);
+    system.hold_force_roundoff(true);
+    system.evaluate(0.0, d, v, force, &coef);
+    EXPECT_EQ(system.force_roundoff(), measured);
+  }
+}
+
 // With accelerations, evaluate() takes the inertia in the same pass: F − P − M a as
 // subtract_mass_times gives it, to round-off (the sums are taken in another order).
 TEST(BandAssembly, TakesTheInertiaWithTheMassBand) {
