@@ -53,9 +53,25 @@ inline std::string residual_history(const std::vector<double>& norms) {
   return s.str();
 }
 
+/// Whether the next residual is expected below the convergence threshold, from the last two:
+/// quadratic convergence, ||R(i+1)|| ≈ C ||R(i)||² with C = ||R(i)|| / ||R(i−1)||², predicts
+/// ||R(i)||³ / ||R(i−1)||², and it must lie a factor kPredictionMargin below the threshold.
+/// The iterate it is right about needs no tangent (it ends the step); when wrong, the tangent
+/// is assembled at the same iterate in a second evaluation.
+inline bool predicts_convergence(double previous, double current, double threshold) {
+  constexpr double kPredictionMargin = 100.0;
+  if (!(current < previous) || !(previous > 0.0)) return false;  // not converging (or done)
+  const double ratio = current / previous;
+  return current * ratio * ratio * kPredictionMargin <= threshold;
+}
+
 /// Runs Newton from the iterate the caller has set up (its predictor).
-///   residual(): evaluates R into r at the current iterate, with the Newton matrix in the
-///               System (System::evaluate with the scheme's MatrixCoefficients); returns ||R||.
+///   residual(tangent): evaluates R into r at the current iterate, with tangent also the Newton
+///               matrix in the System (System::evaluate with the scheme's MatrixCoefficients);
+///               returns ||R||. Without tangent, R alone (the same vector up to the order of
+///               its sums): asked for where quadratic convergence predicts the end of the step
+///               (predicts_convergence), so that a step's last evaluation, which only confirms
+///               convergence, assembles no matrix.
 ///   move(λ):    iterate ← iterate + λ·correction.
 /// On return the last residual() call was at the final iterate (converged or not).
 template <class Residual, class Move>
@@ -63,7 +79,8 @@ StepReport solve_newton(System& system, const NewtonSettings& s, const Vector& r
                         Residual&& residual, Move&& move) {
   StepReport report;
   report.residual_norms.reserve(static_cast<std::size_t>(s.max_iterations) + 1);
-  double norm = residual();  // measures the round-off yardstick, held for the step's iterates
+  double norm = residual(true);  // measures the round-off yardstick, held for the step's iterates
+  bool have_tangent = true;      // the System's Newton matrix is the current iterate's
   report.residual_norms.push_back(norm);
   struct HeldRoundoff {
     System& system;
@@ -81,12 +98,14 @@ StepReport solve_newton(System& system, const NewtonSettings& s, const Vector& r
     const double previous = i > 0 ? report.residual_norms[report.residual_norms.size() - 2] : first;
     const double reference = s.criterion == Criterion::initial_ratio ? first : previous;
     const bool below_ratio = i > 0 ? norm <= s.tolerance * reference : norm == 0.0;
-    if (below_ratio || norm <= s.roundoff_floor * system.force_magnitude()) break;
+    const double floor = s.roundoff_floor * system.force_magnitude();
+    if (below_ratio || norm <= floor) break;
     if (i == s.max_iterations) {
       report.message = "Newton did not converge in " + std::to_string(s.max_iterations) +
                        " iterations (||R||: " + residual_history(report.residual_norms) + ")";
       return report;
     }
+    if (!have_tangent) residual(true);  // the prediction missed: the matrix at this iterate
     if (!system.factorize_and_solve(r, correction)) {  // J Δ = R
       report.message = "the effective matrix is singular (||R||: " + residual_history(report.residual_norms) + ")";
       return report;
@@ -94,11 +113,14 @@ StepReport solve_newton(System& system, const NewtonSettings& s, const Vector& r
     ++report.iterations;
     double length = 1.0;
     move(1.0);
-    double trial = residual();
+    // The next ratio test's threshold (successive_ratio: against this ||R||).
+    const double threshold = std::max(s.tolerance * (s.criterion == Criterion::initial_ratio ? first : norm), floor);
+    have_tangent = !(i > 0 && predicts_convergence(previous, norm, threshold));
+    double trial = residual(have_tangent);
     if (!(trial < 0.5 * norm) && std::isfinite(trial) && std::min(trial, norm) <= s.plateau_factor * system.force_roundoff()) {
       if (!(trial < norm)) {
         move(-1.0);  // keep the better iterate (and its residual in the caller's vector)
-        residual();
+        residual(false);
       }
       report.residual_norms.push_back(std::min(trial, norm));
       report.message = "stopped at the round-off of the residual";
@@ -109,7 +131,8 @@ StepReport solve_newton(System& system, const NewtonSettings& s, const Vector& r
       move(-back);
       length -= back;
       ++report.line_search_cuts;
-      trial = residual();
+      trial = residual(true);
+      have_tangent = true;
     }
     norm = trial;
     report.residual_norms.push_back(norm);

@@ -66,11 +66,11 @@ StepReport GeneralizedAlphaIntegrator::step_interpolated_state(System& system, S
   a_.setZero();
 
   // R = (F − P)(t_{n+1−α_f}, d_{n+1−α_f}, v_{n+1−α_f}) − M a_{n+1−α_m}
-  const auto residual = [&] {
+  const auto residual = [&](bool tangent) {
     d_mid_ = (1.0 - c.alpha_f) * d_ + c.alpha_f * state.d;
     v_mid_ = (1.0 - c.alpha_f) * v_ + c.alpha_f * state.v;
     a_mid_ = (1.0 - c.alpha_m) * a_ + c.alpha_m * state.a;
-    system.evaluate(t_mid, d_mid_, v_mid_, f_, &coefficients);
+    system.evaluate(t_mid, d_mid_, v_mid_, f_, tangent ? &coefficients : nullptr);
     r_ = f_;
     system.subtract_mass_times(a_mid_, r_);
     return r_.norm();
@@ -112,8 +112,8 @@ StepReport GeneralizedAlphaIntegrator::step_end_of_step(System& system, State& s
   v_ = state.v + (dt * (1.0 - c.gamma)) * aux_n + gdt * a_;
 
   // R = (F − P)(t_{n+1}, d_{n+1}, v_{n+1}) − M ẍ_{n+1}
-  const auto residual = [&] {
-    system.evaluate(t1, d_, v_, f_, &coefficients);
+  const auto residual = [&](bool tangent) {
+    system.evaluate(t1, d_, v_, f_, tangent ? &coefficients : nullptr);
     r_ = f_;
     system.subtract_mass_times(x_ddot_, r_);
     return r_.norm();

@@ -47,8 +47,8 @@ const Vector& HhtIntegrator::force_of(System& system, const State& state) {
   return f_n_;
 }
 
-double HhtIntegrator::residual(System& system, double t, const MatrixCoefficients& coefficients, const Vector& force_n) {
-  system.evaluate(t, d_, v_, f_, &coefficients);
+double HhtIntegrator::residual(System& system, double t, const MatrixCoefficients* coefficients, const Vector& force_n) {
+  system.evaluate(t, d_, v_, f_, coefficients);
   r_ = (1.0 + s_.alpha) * f_ - s_.alpha * force_n;
   system.subtract_mass_times(a_, r_);
   return r_.norm();
@@ -68,7 +68,7 @@ StepReport HhtIntegrator::step(System& system, State& state, double dt) {
   a_.setZero();
 
   StepReport report = alpha_family::solve_newton(
-      system, s_.newton, r_, da_, [&] { return residual(system, t1, coefficients, force_n); },
+      system, s_.newton, r_, da_, [&](bool tangent) { return residual(system, t1, tangent ? &coefficients : nullptr, force_n); },
       [&](double length) {  // a += λΔa, d += λβΔt²Δa, v += λγΔtΔa
         d_ += (length * bdt2) * da_;
         v_ += (length * gdt) * da_;

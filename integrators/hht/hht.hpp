@@ -52,7 +52,7 @@ class HhtIntegrator final : public Integrator {
   /// (F − P)_n for the state a step starts from (kept, or evaluated into f_n_).
   const Vector& force_of(System& system, const State& state);
   /// R = (1 + α)(F − P)(t, d_, v_) − α (F − P)_n − M a_ into r_, and the Newton matrix; ||R||.
-  double residual(System& system, double t, const MatrixCoefficients& coefficients, const Vector& force_n);
+  double residual(System& system, double t, const MatrixCoefficients* coefficients, const Vector& force_n);
 
   HhtSettings s_;
   Vector d_, v_, a_, f_, r_, da_;  // iterate at n+1, (F − P) there, residual, correction

@@ -50,7 +50,7 @@ StepReport NewmarkIntegrator::step(System& system, State& state, double dt) {
   }
 
   StepReport report = alpha_family::solve_newton(
-      system, s_.newton, r_, da_, [&] { return residual(system, t1, &coefficients); },
+      system, s_.newton, r_, da_, [&](bool tangent) { return residual(system, t1, tangent ? &coefficients : nullptr); },
       [&](double length) {  // Eqs. 19–21 along λΔa: a += λΔa, d += λβΔt²Δa, v += λγΔtΔa
         d_ += (length * bdt2) * da_;
         v_ += (length * gdt) * da_;
