@@ -268,6 +268,54 @@ TEST(SlewingClosedLoop, NewtonConvergesQuadraticallyWithTheControllerTangent) {
   }
 }
 
+// Counts the controller's evaluations with and without its tangent: an evaluation that
+// assembles the Newton matrix asks for ∂F/∂d, one of the residual alone does not.
+class CountingEvaluations final : public Controller {
+ public:
+  explicit CountingEvaluations(PluginPtr<Controller> inner) : inner_(std::move(inner)) {}
+  const Coupling& coupling() const override { return inner_->coupling(); }
+  const std::vector<std::string>& signal_names() const override { return inner_->signal_names(); }
+  void evaluate(const ControllerEvaluation& e) const override {
+    ++(e.df_dd.empty() ? force_only : with_tangent);
+    inner_->evaluate(e);
+  }
+  mutable int with_tangent = 0, force_only = 0;
+
+ private:
+  PluginPtr<Controller> inner_;
+};
+
+// Where quadratic convergence predicts that an iterate ends the step, Newton evaluates its
+// residual without assembling the matrix: through the maneuver most steps end on such an
+// evaluation, and every factorization still has a matrix of its own iterate (the run converges
+// quadratically, the test above).
+TEST(SlewingClosedLoop, AStepsConfirmingEvaluationAssemblesNoMatrix) {
+  Scenario sc = load(kClosedLoop);
+  auto& f = sc.model.forces[0];
+  auto counting = std::make_unique<CountingEvaluations>(std::move(f.controller));
+  const CountingEvaluations& count = *counting;
+  f.controller = PluginPtr<Controller>(std::move(counting), nullptr);
+  System system(sc.model, sc.run.solver);
+  State s = system.initial_state();
+  ASSERT_TRUE(sc.integrator->start(system, s).converged);
+  const int steps = 30;
+  int force_only = 0, assemblies = 0, evaluations_before = 0;
+  for (int i = 0; i < steps; ++i) {
+    const int tangent0 = count.with_tangent, force0 = count.force_only;
+    const StepReport r = sc.integrator->step(system, s, sc.run.dt);
+    ASSERT_TRUE(r.converged) << r.message;
+    system.accept_step(s.t, s.d, s.v, sc.run.dt);
+    const int tangent = count.with_tangent - tangent0, alone = count.force_only - force0;
+    EXPECT_GE(tangent, r.iterations) << "step " << i << ": a factorization without a matrix of its own";
+    EXPECT_LE(alone, 2) << "step " << i;
+    force_only += alone;
+    assemblies += tangent;
+    evaluations_before += 1 + r.iterations + r.line_search_cuts;  // every evaluation assembled a matrix before
+  }
+  EXPECT_GE(force_only, steps / 2);
+  EXPECT_LT(assemblies, evaluations_before - steps / 2);
+}
+
 // After the maneuver the modes far above 1/Δt ring on undamped under the trapezoidal rule,
 // their accelerations flipping sign every step. The two-step predictor a(0) = a_{n−1} starts
 // Newton on that flip: the same run (to the Newton tolerance) in under half the iterations
