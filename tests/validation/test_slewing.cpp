@@ -222,20 +222,26 @@ std::vector<double> observed_orders(const std::vector<std::vector<double>>& hist
   return orders;
 }
 
-// The shadow_beam controller with its tangent withheld from Newton.
-class WithoutTangent final : public Controller {
+// A controller around the scenario's, which a test changes or watches.
+class WrappedController : public Controller {
  public:
-  explicit WithoutTangent(PluginPtr<Controller> inner) : inner_(std::move(inner)) {}
+  explicit WrappedController(PluginPtr<Controller> inner) : inner_(std::move(inner)) {}
   const Coupling& coupling() const override { return inner_->coupling(); }
   const std::vector<std::string>& signal_names() const override { return inner_->signal_names(); }
+
+ protected:
+  PluginPtr<Controller> inner_;
+};
+
+// The shadow_beam controller with its tangent withheld from Newton.
+class WithoutTangent final : public WrappedController {
+ public:
+  using WrappedController::WrappedController;
   void evaluate(const ControllerEvaluation& e) const override {
     inner_->evaluate(ControllerEvaluation{e.t, e.d, e.v, e.f, {}, {}, e.signals});
     std::fill(e.df_dd.begin(), e.df_dd.end(), 0.0);
     std::fill(e.df_dv.begin(), e.df_dv.end(), 0.0);
   }
-
- private:
-  PluginPtr<Controller> inner_;
 };
 
 TEST(SlewingClosedLoop, NewtonConvergesQuadraticallyWithTheControllerTangent) {
@@ -270,19 +276,14 @@ TEST(SlewingClosedLoop, NewtonConvergesQuadraticallyWithTheControllerTangent) {
 
 // Counts the controller's evaluations with and without its tangent: an evaluation that
 // assembles the Newton matrix asks for ∂F/∂d, one of the residual alone does not.
-class CountingEvaluations final : public Controller {
+class CountingEvaluations final : public WrappedController {
  public:
-  explicit CountingEvaluations(PluginPtr<Controller> inner) : inner_(std::move(inner)) {}
-  const Coupling& coupling() const override { return inner_->coupling(); }
-  const std::vector<std::string>& signal_names() const override { return inner_->signal_names(); }
+  using WrappedController::WrappedController;
   void evaluate(const ControllerEvaluation& e) const override {
     ++(e.df_dd.empty() ? force_only : with_tangent);
     inner_->evaluate(e);
   }
   mutable int with_tangent = 0, force_only = 0;
-
- private:
-  PluginPtr<Controller> inner_;
 };
 
 // Where quadratic convergence predicts that an iterate ends the step, Newton evaluates its
