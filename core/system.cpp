@@ -44,14 +44,11 @@ System::System(Model& model, const std::string& solver, int threads)
     }
   }
   if (band_solver_ != nullptr) {
-    // Positions in the band are computed: no slots; the mass matrix is a band too, assembled
-    // after the pattern is freed.
+    // Positions in the band are computed: no slots; the mass matrix keeps its nonzero entries
+    // alone (assemble_mass), after the pattern is freed.
     SparseMatrix analysed;
     assembler_.take_pattern(analysed);
     SparseMatrix().swap(analysed);
-    const Bandwidth band = band_solver_->bandwidth();
-    mass_width_ = band.lower + band.upper + 1;
-    mass_band_.assign(static_cast<std::size_t>(mass_width_) * static_cast<std::size_t>(size()), 0.0);
   } else {
     assembler_.map_slots(model_, dofs_);
     mass_ = assembler_.pattern();
@@ -144,6 +141,29 @@ void System::assemble_mass() {
   std::vector<int> prescribed_index(model_.dof_count(), -1);
   for (std::size_t i = 0; i < model_.prescribed.size(); ++i) prescribed_index[model_.prescribed[i].dof] = static_cast<int>(i);
   std::vector<Eigen::Triplet<double>> coupling;  // M_fp entries
+  if (band_solver_ != nullptr) {
+    // The nonzero entries of the element mass matrices alone (a beam's consistent mass couples
+    // a node's DOFs to the same DOF of its neighbours only: 3 of the band's 11 entries a
+    // column): room for every contribution of a column, then the duplicates summed in place.
+    Eigen::VectorXi contributions = Eigen::VectorXi::Zero(size());
+    for (std::size_t s = 0; s < model_.element_sets.size(); ++s) {
+      const auto& set = model_.element_sets[s];
+      auto& scratch = element_scratch_[s];
+      const std::size_t n = set.dofs_per_element;
+      for (std::size_t e = 0; e < set.elements.size(); ++e) {
+        set.elements[e]->mass(scratch.m);
+        const auto dofs = set.element_dofs(e);
+        for (std::size_t b = 0; b < n; ++b) {
+          const int column = dofs_.equation(dofs[b]);
+          if (column < 0) continue;
+          for (std::size_t a = 0; a < n; ++a)
+            if (dofs_.equation(dofs[a]) >= 0 && scratch.m[b * n + a] != 0.0) ++contributions[column];
+        }
+      }
+    }
+    mass_.resize(size(), size());
+    mass_.reserve(contributions);
+  }
   for (std::size_t s = 0; s < model_.element_sets.size(); ++s) {
     const auto& set = model_.element_sets[s];
     auto& scratch = element_scratch_[s];
@@ -152,13 +172,11 @@ void System::assemble_mass() {
       set.elements[e]->mass(scratch.m);
       const auto dofs = set.element_dofs(e);
       if (band_solver_ != nullptr) {
-        const std::ptrdiff_t upper = band_solver_->bandwidth().upper;
         for (std::size_t a = 0; a < n; ++a) scratch.eq[a] = dofs_.equation(dofs[a]);
         for (std::size_t b = 0; b < n; ++b)
           for (std::size_t a = 0; a < n; ++a)
-            if (scratch.eq[a] >= 0 && scratch.eq[b] >= 0)
-              mass_band_[static_cast<std::size_t>(scratch.eq[b] * mass_width_ + upper + scratch.eq[a] - scratch.eq[b])] +=
-                  scratch.m[b * n + a];
+            if (scratch.eq[a] >= 0 && scratch.eq[b] >= 0 && scratch.m[b * n + a] != 0.0)
+              mass_.coeffRef(scratch.eq[a], scratch.eq[b]) += scratch.m[b * n + a];
       } else {
         const auto slots = assembler_.element_slots(s, e);
         for (std::size_t i = 0; i < slots.size(); ++i)
@@ -175,6 +193,7 @@ void System::assemble_mass() {
       }
     }
   }
+  if (band_solver_ != nullptr) mass_.makeCompressed();
   prescribed_mass_.resize(size(), static_cast<Eigen::Index>(model_.prescribed.size()));
   prescribed_mass_.setFromTriplets(coupling.begin(), coupling.end());
 }
@@ -233,28 +252,26 @@ void System::start_jacobian(double mass) {
   for (Eigen::Index i = 0; i < count; ++i) values[i] = mass * m[i];
 }
 
-// Each band column: the fill rows zero, then the mass column's band scaled (the same rows: the
-// mass band is the Newton band without its fill rows); with band_inertia_ also r −= M(:, j) a_j,
-// as subtract_mass_times does it.
+// Each band column: zero, then mass·M's entries of column j; with band_inertia_ also
+// r −= M(:, j) a_j, as subtract_mass_times does it.
 void System::start_band_columns(int first, int last) {
-  const std::ptrdiff_t fill = band_stride_ - mass_width_;
   const double mass = band_start_mass_;
+  const int* start = mass_.outerIndexPtr();
+  const int* row = mass_.innerIndexPtr();
+  const double* value = mass_.valuePtr();
   for (int j = first; j < last; ++j) {
     double* column = band_ + static_cast<std::ptrdiff_t>(j) * band_stride_;
-    const double* mass_column = mass_band_.data() + static_cast<std::ptrdiff_t>(j) * mass_width_;
-    for (std::ptrdiff_t r = 0; r < fill; ++r) column[r] = 0.0;
-    for (std::ptrdiff_t r = 0; r < mass_width_; ++r) column[fill + r] = mass * mass_column[r];
+    std::fill(column, column + band_stride_, 0.0);
+    double* diagonal = column + band_diagonal_ - j;  // diagonal[i] = J(i, j)
+    for (int k = start[j]; k < start[j + 1]; ++k) diagonal[row[k]] = mass * value[k];
     if (band_inertia_ != nullptr) subtract_mass_column(j, (*band_inertia_)[j], band_force_->data());
   }
 }
 
 void System::subtract_mass_column(int j, double aj, double* r) const {
-  const std::ptrdiff_t upper = band_solver_->bandwidth().upper;
-  const double* column = mass_band_.data() + static_cast<std::ptrdiff_t>(j) * mass_width_;  // column[t] = M(j − upper + t, j)
-  const std::ptrdiff_t first = std::max<std::ptrdiff_t>(0, upper - j);
-  const std::ptrdiff_t last = std::min<std::ptrdiff_t>(mass_width_, size() - j + upper);
-  double* target = r + (j - upper);
-  for (std::ptrdiff_t t = first; t < last; ++t) target[t] -= column[t] * aj;
+  const int* row = mass_.innerIndexPtr();
+  const double* value = mass_.valuePtr();
+  for (int k = mass_.outerIndexPtr()[j]; k < mass_.outerIndexPtr()[j + 1]; ++k) r[row[k]] -= value[k] * aj;
 }
 
 void System::plan_column_starts() {
@@ -569,18 +586,16 @@ void System::add_force_provider(std::size_t c, double t, const Vector& d, const 
       values[slots[i]] -= coefficients->stiffness * s.df_dd[i] + coefficients->damping * s.df_dv[i];
 }
 
-SparseMatrix System::band_to_compressed(const double* band, std::ptrdiff_t stride, std::ptrdiff_t diagonal,
-                                        bool with_far_entries) const {
+SparseMatrix System::band_to_compressed() const {
   const int n = size();
   const Bandwidth width = band_solver_->bandwidth();
-  const int far = with_far_entries ? band_solver_->far_count() : 0;
+  const int far = band_solver_->far_count();
   Eigen::VectorXi per_column = Eigen::VectorXi::Constant(n, width.lower + width.upper + 1);
   for (int f = 0; f < far; ++f) ++per_column[band_solver_->far_column(f)];
   SparseMatrix out(n, n);
   out.reserve(per_column);
   for (int j = 0; j < n; ++j)
-    for (int i = std::max(0, j - width.upper); i <= std::min(n - 1, j + width.lower); ++i)
-      out.insert(i, j) = band[static_cast<std::ptrdiff_t>(j) * stride + diagonal + i - j];
+    for (int i = std::max(0, j - width.upper); i <= std::min(n - 1, j + width.lower); ++i) out.insert(i, j) = band_[band_offset(i, j)];
   for (int f = 0; f < far; ++f) out.insert(band_solver_->far_row(f), band_solver_->far_column(f)) = band_solver_->far_values()[f];
   out.makeCompressed();
   return out;
@@ -609,14 +624,12 @@ const SparseMatrix& System::jacobian() const {
   if (!band_assembled_)
     throw Error("System::jacobian(): the band holds no assembled Newton matrix (none was assembled yet, or "
                 "factorize() has overwritten it with its factors)");
-  band_copy_ = band_to_compressed(band_, band_stride_, band_diagonal_, true);
+  band_copy_ = band_to_compressed();
   return band_copy_;
 }
 
 const SparseMatrix& System::mass_matrix() const {
-  if (band_solver_ == nullptr) return mass_;
-  if (mass_copy_.rows() != size()) mass_copy_ = band_to_compressed(mass_band_.data(), mass_width_, band_solver_->bandwidth().upper, false);
-  return mass_copy_;
+  return mass_;
 }
 
 void System::subtract_mass_times(const Vector& a, Vector& r) const {
@@ -792,9 +805,8 @@ void System::evaluate_algorithmic(double t0, double t1, const Vector& d0, const 
         scale *= 1.0 + t * t;
       }
       if (band_solver_ != nullptr) {
-        double* column = band_ + static_cast<std::ptrdiff_t>(j) * band_stride_ + (band_stride_ - mass_width_);
-        const double* mass_column = mass_band_.data() + static_cast<std::ptrdiff_t>(j) * mass_width_;
-        for (std::ptrdiff_t r = 0; r < mass_width_; ++r) column[r] += scale * mass_column[r];
+        for (int k = mass_.outerIndexPtr()[j]; k < mass_.outerIndexPtr()[j + 1]; ++k)
+          band_[band_offset(mass_.innerIndexPtr()[k], j)] += scale * mass_.valuePtr()[k];
         continue;
       }
       const double* m = mass_.valuePtr();

@@ -35,9 +35,8 @@ class System {
   int size() const { return dofs_.equation_count(); }
   const Model& model() const { return model_; }
   const DofMap& dofs() const { return dofs_; }
-  /// The constant mass matrix (equation space). With band assembly the System keeps it as a
-  /// band, and this is a copy made on first use (every band entry stored, zeros included), for
-  /// analyses and tests; integrators use subtract_mass_times().
+  /// The constant mass matrix (equation space): with band assembly its nonzero entries alone,
+  /// otherwise on the Newton matrix's pattern. Integrators use subtract_mass_times().
   const SparseMatrix& mass_matrix() const;
   /// r −= M a.
   void subtract_mass_times(const Vector& a, Vector& r) const;
@@ -236,12 +235,6 @@ class System {
   bool band_assembled_ = false;
   bool band_factored_ = false;  // the band holds the last factorization's factors
   mutable SparseMatrix band_copy_;
-  // Band assembly: the mass matrix as a band without the fill rows, entry (i, j) at
-  // mass_band_[j·mass_width_ + upper + i − j], mass_width_ = lower + upper + 1 (the solver's
-  // bandwidths); mass_matrix()'s copy, made on first use.
-  std::vector<double> mass_band_;
-  std::ptrdiff_t mass_width_ = 0;
-  mutable SparseMatrix mass_copy_;
   // Band assembly on one thread: columns [0, band_started_) of the band hold their start (the
   // fill rows zero, mass·M below) for the current evaluation. An element's columns are started
   // just before it scatters, so a chain's band is written while in cache rather than in a pass
@@ -269,9 +262,8 @@ class System {
   std::vector<std::pair<int, int>> unreached_columns_;
   void plan_column_starts();
   void start_column_ranges(std::size_t s, int block);
-  /// The band's copy in compressed form: every entry of the band within the matrix.
-  SparseMatrix band_to_compressed(const double* band, std::ptrdiff_t stride, std::ptrdiff_t diagonal,
-                                  bool with_far_entries) const;
+  /// The Newton band in compressed form: every band entry within the matrix, and the far entries.
+  SparseMatrix band_to_compressed() const;
   /// True when every element's entries lie in the solver's band (the mass band then holds M;
   /// only controllers reach the far entries).
   bool elements_fit_band(const BandedLuSolver& solver) const;
