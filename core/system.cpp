@@ -575,6 +575,9 @@ void System::add_force_provider(std::size_t c, double t, const Vector& d, const 
         const int row = s.acts_eq[a], column = s.senses_eq[b];
         if (row < 0 || column < 0) continue;
         double* entry = band_solver_->in_band(row, column) ? band_ + band_offset(row, column) : band_solver_->far_value(row, column);
+        if (entry == nullptr)  // the pattern holds every coupling entry: this would be a System bug
+          throw Error("System: controller '" + model_.forces[c].name + "' couples equations " + std::to_string(row) +
+                      " and " + std::to_string(column) + ", outside the analysed pattern");
         *entry -= coefficients->stiffness * s.df_dd[b * acts + a] + coefficients->damping * s.df_dv[b * acts + a];
       }
     return;
