@@ -136,8 +136,19 @@ void System::add_prescribed_inertia(Vector& force) const {
   force.noalias() -= prescribed_mass_ * prescribed_accel_;
 }
 
+template <class Visit>
+void System::visit_element_masses(Visit&& visit) {
+  for (std::size_t s = 0; s < model_.element_sets.size(); ++s) {
+    const auto& set = model_.element_sets[s];
+    auto& m = element_scratch_[s].m;
+    for (std::size_t e = 0; e < set.elements.size(); ++e) {
+      set.elements[e]->mass(m);
+      visit(s, e, set.element_dofs(e), std::span<const double>(m));
+    }
+  }
+}
+
 void System::assemble_mass() {
-  double* values = mass_.valuePtr();
   std::vector<int> prescribed_index(model_.dof_count(), -1);
   for (std::size_t i = 0; i < model_.prescribed.size(); ++i) prescribed_index[model_.prescribed[i].dof] = static_cast<int>(i);
   std::vector<Eigen::Triplet<double>> coupling;  // M_fp entries
@@ -146,53 +157,42 @@ void System::assemble_mass() {
     // a node's DOFs to the same DOF of its neighbours only: 3 of the band's 11 entries a
     // column): room for every contribution of a column, then the duplicates summed in place.
     Eigen::VectorXi contributions = Eigen::VectorXi::Zero(size());
-    for (std::size_t s = 0; s < model_.element_sets.size(); ++s) {
-      const auto& set = model_.element_sets[s];
-      auto& scratch = element_scratch_[s];
-      const std::size_t n = set.dofs_per_element;
-      for (std::size_t e = 0; e < set.elements.size(); ++e) {
-        set.elements[e]->mass(scratch.m);
-        const auto dofs = set.element_dofs(e);
-        for (std::size_t b = 0; b < n; ++b) {
-          const int column = dofs_.equation(dofs[b]);
-          if (column < 0) continue;
-          for (std::size_t a = 0; a < n; ++a)
-            if (dofs_.equation(dofs[a]) >= 0 && scratch.m[b * n + a] != 0.0) ++contributions[column];
-        }
+    visit_element_masses([&](std::size_t, std::size_t, std::span<const DofId> dofs, std::span<const double> m) {
+      const std::size_t n = dofs.size();
+      for (std::size_t b = 0; b < n; ++b) {
+        const int column = dofs_.equation(dofs[b]);
+        if (column < 0) continue;
+        for (std::size_t a = 0; a < n; ++a)
+          if (dofs_.equation(dofs[a]) >= 0 && m[b * n + a] != 0.0) ++contributions[column];
       }
-    }
+    });
     mass_.resize(size(), size());
     mass_.reserve(contributions);
   }
-  for (std::size_t s = 0; s < model_.element_sets.size(); ++s) {
-    const auto& set = model_.element_sets[s];
-    auto& scratch = element_scratch_[s];
-    const std::size_t n = set.dofs_per_element;
-    for (std::size_t e = 0; e < set.elements.size(); ++e) {
-      set.elements[e]->mass(scratch.m);
-      const auto dofs = set.element_dofs(e);
-      if (band_solver_ != nullptr) {
-        for (std::size_t a = 0; a < n; ++a) scratch.eq[a] = dofs_.equation(dofs[a]);
-        for (std::size_t b = 0; b < n; ++b)
-          for (std::size_t a = 0; a < n; ++a)
-            if (scratch.eq[a] >= 0 && scratch.eq[b] >= 0 && scratch.m[b * n + a] != 0.0)
-              mass_.coeffRef(scratch.eq[a], scratch.eq[b]) += scratch.m[b * n + a];
-      } else {
-        const auto slots = assembler_.element_slots(s, e);
-        for (std::size_t i = 0; i < slots.size(); ++i)
-          if (slots[i] >= 0) values[slots[i]] += scratch.m[i];
-      }
-      if (model_.prescribed.empty()) continue;
-      for (std::size_t b = 0; b < n; ++b) {
-        const int column = prescribed_index[dofs[b]];
-        if (column < 0) continue;
+  double* values = mass_.valuePtr();
+  visit_element_masses([&](std::size_t s, std::size_t e, std::span<const DofId> dofs, std::span<const double> m) {
+    const std::size_t n = dofs.size();
+    if (band_solver_ != nullptr) {
+      for (std::size_t b = 0; b < n; ++b)
         for (std::size_t a = 0; a < n; ++a) {
-          const int row = dofs_.equation(dofs[a]);
-          if (row >= 0 && scratch.m[b * n + a] != 0.0) coupling.emplace_back(row, column, scratch.m[b * n + a]);
+          const int row = dofs_.equation(dofs[a]), column = dofs_.equation(dofs[b]);
+          if (row >= 0 && column >= 0 && m[b * n + a] != 0.0) mass_.coeffRef(row, column) += m[b * n + a];
         }
+    } else {
+      const auto slots = assembler_.element_slots(s, e);
+      for (std::size_t i = 0; i < slots.size(); ++i)
+        if (slots[i] >= 0) values[slots[i]] += m[i];
+    }
+    if (model_.prescribed.empty()) return;
+    for (std::size_t b = 0; b < n; ++b) {
+      const int column = prescribed_index[dofs[b]];
+      if (column < 0) continue;
+      for (std::size_t a = 0; a < n; ++a) {
+        const int row = dofs_.equation(dofs[a]);
+        if (row >= 0 && m[b * n + a] != 0.0) coupling.emplace_back(row, column, m[b * n + a]);
       }
     }
-  }
+  });
   if (band_solver_ != nullptr) mass_.makeCompressed();
   prescribed_mass_.resize(size(), static_cast<Eigen::Index>(model_.prescribed.size()));
   prescribed_mass_.setFromTriplets(coupling.begin(), coupling.end());
@@ -203,18 +203,12 @@ void System::assemble_mass() {
 void System::build_full_mass() {
   if (full_mass_built_) return;
   std::vector<Eigen::Triplet<double>> full;
-  for (std::size_t s = 0; s < model_.element_sets.size(); ++s) {
-    const auto& set = model_.element_sets[s];
-    auto& scratch = element_scratch_[s];
-    const std::size_t n = set.dofs_per_element;
-    for (std::size_t e = 0; e < set.elements.size(); ++e) {
-      set.elements[e]->mass(scratch.m);
-      const auto dofs = set.element_dofs(e);
-      for (std::size_t b = 0; b < n; ++b)
-        for (std::size_t a = 0; a < n; ++a)
-          if (scratch.m[b * n + a] != 0.0) full.emplace_back(dofs[a], dofs[b], scratch.m[b * n + a]);
-    }
-  }
+  visit_element_masses([&](std::size_t, std::size_t, std::span<const DofId> dofs, std::span<const double> m) {
+    const std::size_t n = dofs.size();
+    for (std::size_t b = 0; b < n; ++b)
+      for (std::size_t a = 0; a < n; ++a)
+        if (m[b * n + a] != 0.0) full.emplace_back(dofs[a], dofs[b], m[b * n + a]);
+  });
   full_mass_.resize(model_.dof_count(), model_.dof_count());
   full_mass_.setFromTriplets(full.begin(), full.end());
   for (Vector* w : {&all_d_, &all_v_, &all_momentum_}) w->setZero(model_.dof_count());

@@ -155,6 +155,9 @@ class System {
     std::vector<int> acts_eq, senses_eq;
     std::vector<double> d, v, f, df_dd, df_dv, signals;
   };
+  /// visit(set, element, its DOFs, its mass matrix) for every element, in order.
+  template <class Visit>
+  void visit_element_masses(Visit&& visit);
   void assemble_mass();
   void add_prescribed_inertia(Vector& force) const;
   void add_force_provider(std::size_t c, double t, const Vector& d, const Vector& v, Vector& force,
