@@ -629,13 +629,7 @@ const SparseMatrix& System::mass_matrix() const {
   return mass_;
 }
 
-void System::subtract_mass_times(const Vector& a, Vector& r) const {
-  if (band_solver_ == nullptr) {
-    r.noalias() -= mass_ * a;
-    return;
-  }
-  for (int j = 0; j < size(); ++j) subtract_mass_column(j, a[j], r.data());  // column by column, as the compressed product
-}
+void System::subtract_mass_times(const Vector& a, Vector& r) const { r.noalias() -= mass_ * a; }
 
 bool System::factorize_band(const Vector* b, Vector* x) {
   if (!band_assembled_)

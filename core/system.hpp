@@ -42,8 +42,8 @@ class System {
   void subtract_mass_times(const Vector& a, Vector& r) const;
 
   /// force = F(t, d, v) − P(d, v), or with accelerations a: F − P − M a (a Newmark residual in
-  /// one pass: with band assembly the inertia is taken with the mass band as the band columns
-  /// are started). With coefficients, also assembles jacobian().
+  /// one pass: with band assembly on one thread the inertia is taken column by column as the
+  /// band columns are started). With coefficients, also assembles jacobian().
   void evaluate(double t, const Vector& d, const Vector& v, Vector& force,
                 const MatrixCoefficients* coefficients = nullptr, const Vector* accelerations = nullptr);
   /// A round-off yardstick for force: the norm of the sums of |contributions| per equation
@@ -238,8 +238,8 @@ class System {
   bool band_assembled_ = false;
   bool band_factored_ = false;  // the band holds the last factorization's factors
   mutable SparseMatrix band_copy_;
-  // Band assembly on one thread: columns [0, band_started_) of the band hold their start (the
-  // fill rows zero, mass·M below) for the current evaluation. An element's columns are started
+  // Band assembly on one thread: columns [0, band_started_) of the band hold their start (zero
+  // but for mass·M's entries) for the current evaluation. An element's columns are started
   // just before it scatters, so a chain's band is written while in cache rather than in a pass
   // of its own; with band_inertia_, starting a column also subtracts its M a from band_force_.
   int band_started_ = 0;
@@ -247,7 +247,7 @@ class System {
   const Vector* band_inertia_ = nullptr;
   Vector* band_force_ = nullptr;
   void start_band_columns(int first, int last);
-  /// r −= M(:, j) a_j from the mass band's column j (the rows within the matrix).
+  /// r −= M(:, j) a_j (column j of the compressed mass matrix).
   void subtract_mass_column(int j, double aj, double* r) const;
   /// factorize() or factorize_and_solve() with band assembly.
   bool factorize_band(const Vector* b, Vector* x);
@@ -267,8 +267,8 @@ class System {
   void start_column_ranges(std::size_t s, int block);
   /// The Newton band in compressed form: every band entry within the matrix, and the far entries.
   SparseMatrix band_to_compressed() const;
-  /// True when every element's entries lie in the solver's band (the mass band then holds M;
-  /// only controllers reach the far entries).
+  /// True when every element's entries lie in the solver's band (M's too, so only controllers
+  /// reach the far entries).
   bool elements_fit_band(const BandedLuSolver& solver) const;
   void zero_far_entries();
   /// Position of entry (i, j) in band_.

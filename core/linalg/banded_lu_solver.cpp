@@ -108,13 +108,11 @@ void BandedLuSolver::analyze(const SparseMatrix& a) {
   for (int b = 0; b < k; ++b) border_index_[static_cast<std::size_t>(border_[static_cast<std::size_t>(b)])] = b;
   far_row_.clear();
   far_column_.clear();
-  far_key_.clear();
   for (int j = 0; j < size_; ++j)
     for (SparseMatrix::InnerIterator it(a, j); it; ++it)
       if (!in_band(static_cast<int>(it.row()), j)) {
         far_row_.push_back(static_cast<int>(it.row()));
         far_column_.push_back(j);
-        far_key_.push_back(static_cast<long long>(j) * size_ + it.row());
       }
   far_values_.assign(far_row_.size(), 0.0);
   const std::size_t border_block = static_cast<std::size_t>(k) * static_cast<std::size_t>(size_);
@@ -134,9 +132,13 @@ void BandedLuSolver::analyze(const SparseMatrix& a) {
 }
 
 double* BandedLuSolver::far_value(int i, int j) {
-  const long long key = static_cast<long long>(j) * size_ + i;
-  const auto it = std::lower_bound(far_key_.begin(), far_key_.end(), key);
-  return it != far_key_.end() && *it == key ? &far_values_[static_cast<std::size_t>(it - far_key_.begin())] : nullptr;
+  // The far entries are in column order, rows ascending within a column.
+  const auto first = std::lower_bound(far_column_.begin(), far_column_.end(), j);
+  const auto last = std::upper_bound(first, far_column_.end(), j);
+  const auto begin = far_row_.begin() + (first - far_column_.begin());
+  const auto row = std::lower_bound(begin, begin + (last - first), i);
+  if (row == begin + (last - first) || *row != i) return nullptr;
+  return &far_values_[static_cast<std::size_t>(row - far_row_.begin())];
 }
 
 void BandedLuSolver::load(const SparseMatrix& a) {

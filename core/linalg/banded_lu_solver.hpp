@@ -133,7 +133,6 @@ class BandedLuSolver final : public LinearSolver {
   double smallest_pivot_ = 0.0, largest_pivot_ = 0.0;
   // The far entries (outside the band), in column order of the analysed pattern.
   std::vector<int> far_row_, far_column_;
-  std::vector<long long> far_key_;  ///< column·n + row, ascending: far_value()'s lookup
   std::vector<double> far_values_;
   // The border (empty for a plain band): its equations, every equation's border index (−1 off
   // it), A12 overwritten by Z (column-major n×k), A21 overwritten by W (row-major k×n),
