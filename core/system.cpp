@@ -1,6 +1,7 @@
 #include "core/system.hpp"
 
 #include <algorithm>
+#include <type_traits>
 #include <exception>
 #include <cmath>
 #include <limits>
@@ -255,7 +256,12 @@ void System::start_band_columns(int first, int last) {
   const double* value = mass_.valuePtr();
   for (int j = first; j < last; ++j) {
     double* column = band_ + static_cast<std::ptrdiff_t>(j) * band_stride_;
-    std::fill(column, column + band_stride_, 0.0);
+    // A constant length compiles to plain 16-byte stores: the element scatter's loads that
+    // follow are forwarded from them, where a memset call's wide stores stall them.
+    if (band_stride_ == 16)
+      std::fill_n(column, 16, 0.0);
+    else
+      std::fill(column, column + band_stride_, 0.0);
     double* diagonal = column + band_diagonal_ - j;  // diagonal[i] = J(i, j)
     for (int k = start[j]; k < start[j + 1]; ++k) diagonal[row[k]] = mass * value[k];
     if (band_inertia_ != nullptr) subtract_mass_column(j, (*band_inertia_)[j], band_force_->data());
@@ -323,12 +329,18 @@ void System::add_stiffness_magnitude(std::size_t s, std::size_t e, ElementScratc
   const auto& rotation = local_rotation_[s];
   // Row sums Σ_b |k_ab|·h_b taken column by column (k is column-major), each in the order of b.
   double* sum = x.row_sums.data();
-  std::fill(sum, sum + n, 0.0);
-  for (std::size_t b = 0; b < n; ++b) {
-    const double weight = rotation[b] ? 1.0 : h;
-    const double* kb = x.k.data() + b * n;
-    for (std::size_t a = 0; a < n; ++a) sum[a] += std::abs(kb[a]) * weight;
-  }
+  const auto add_row_sums = [&](auto size) {  // size: n, a compile-time constant where common
+    std::fill_n(sum, size, 0.0);
+    for (std::size_t b = 0; b < size; ++b) {
+      const double weight = rotation[b] ? 1.0 : h;
+      const double* kb = x.k.data() + b * size;
+      for (std::size_t a = 0; a < size; ++a) sum[a] += std::abs(kb[a]) * weight;
+    }
+  };
+  if (n == 6)  // a plane beam of two nodes
+    add_row_sums(std::integral_constant<std::size_t, 6>{});
+  else
+    add_row_sums(n);
   for (std::size_t a = 0; a < n; ++a)
     if (x.eq[a] >= 0) force_roundoff_[x.eq[a]] += std::numeric_limits<double>::epsilon() * sum[a];
 }
@@ -377,16 +389,22 @@ void System::add_element_matrix(std::size_t s, std::size_t e, std::span<const in
       band_started_ = top + 1;
     }
     if (contiguous) {
-      for (std::size_t b = 0; b < n; ++b) {
-        double* entry = band_ + band_offset(eq[0], eq[0] + static_cast<int>(b));  // entry[a] = J(eq[0] + a, eq[0] + b)
-        const double* kb = k + b * n;
-        if (c != nullptr) {
-          const double* cb = c + b * n;
-          for (std::size_t a = 0; a < n; ++a) entry[a] += stiffness * kb[a] + damping * cb[a];
-        } else {
-          for (std::size_t a = 0; a < n; ++a) entry[a] += stiffness * kb[a];
+      const auto add_block = [&](auto size) {  // size: n, a compile-time constant where common
+        double* entry = band_ + band_offset(eq[0], eq[0]);  // entry[a] = J(eq[0] + a, eq[0] + b)
+        for (std::size_t b = 0; b < size; ++b, entry += band_stride_ - 1) {
+          const double* kb = k + b * size;
+          if (c != nullptr) {
+            const double* cb = c + b * size;
+            for (std::size_t a = 0; a < size; ++a) entry[a] += stiffness * kb[a] + damping * cb[a];
+          } else {
+            for (std::size_t a = 0; a < size; ++a) entry[a] += stiffness * kb[a];
+          }
         }
-      }
+      };
+      if (n == 6)  // a plane beam of two nodes
+        add_block(std::integral_constant<std::size_t, 6>{});
+      else
+        add_block(n);
       return;
     }
     for (std::size_t b = 0; b < n; ++b) {

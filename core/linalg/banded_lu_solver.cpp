@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
+#include <type_traits>
 
 #include "core/error.hpp"
 #include "core/linalg/umfpack_solver.hpp"
@@ -123,7 +125,16 @@ void BandedLuSolver::analyze(const SparseMatrix& a) {
   x2_.setZero(k);
   kv_ = band_.upper + band_.lower;
   ld_ = static_cast<std::size_t>(kv_ + band_.lower + 1);
-  lu_.assign(ld_ * static_cast<std::size_t>(size_), 0.0);
+  // Column 0's first row of U above the diagonal starts a cache line: with a column of 8·ld
+  // bytes a multiple of 64 (ld = 16 for kl = ku = 5), every column's U rows above the
+  // diagonal (ku of them without row interchanges) and the diagonal then lie in one line, the
+  // one line a column the back substitution reads.
+  constexpr std::size_t kLine = 64 / sizeof(double);
+  lu_size_ = ld_ * static_cast<std::size_t>(size_);
+  lu_storage_.assign(lu_size_ + kLine, 0.0);
+  const std::size_t first_u = static_cast<std::size_t>(band_.lower);  // kv − ku
+  const std::size_t line_offset = reinterpret_cast<std::uintptr_t>(lu_storage_.data() + first_u) % 64 / sizeof(double);
+  lu_ = lu_storage_.data() + (kLine - line_offset) % kLine;
   pivot_row_.assign(static_cast<std::size_t>(size_), 0);
   inverse_pivot_.assign(static_cast<std::size_t>(size_), 0.0);
   pattern_ = k > 0 ? a : SparseMatrix();
@@ -142,7 +153,7 @@ double* BandedLuSolver::far_value(int i, int j) {
 }
 
 void BandedLuSolver::load(const SparseMatrix& a) {
-  std::fill(lu_.begin(), lu_.end(), 0.0);
+  std::fill(lu_, lu_ + lu_size_, 0.0);
   std::size_t f = 0;
   for (int j = 0; j < size_; ++j)
     for (int p = a.outerIndexPtr()[j]; p < a.outerIndexPtr()[j + 1]; ++p) {
@@ -199,20 +210,54 @@ void BandedLuSolver::extract_border(double* y) {
   }
 }
 
+namespace {
+
+// Bandwidths known at compile time for the common cases (a beam's 3 DOFs a node: 5 and 5),
+// so that the short loops over a column's kl rows unroll; any other band takes RuntimeBand.
+template <int L, int U>
+struct FixedBand {
+  static constexpr std::integral_constant<int, L> lower{};
+  static constexpr std::integral_constant<int, U> upper{};
+};
+struct RuntimeBand {
+  int lower, upper;
+};
+
+// Calls f with a compile-time count when `count` is one of those the kernels unroll.
+template <class F>
+void with_count(int count, F&& f) {
+  switch (count) {
+    case 2: return f(std::integral_constant<int, 2>{});
+    case 5: return f(std::integral_constant<int, 5>{});
+    case 10: return f(std::integral_constant<int, 10>{});
+    default: return f(count);
+  }
+}
+
+}  // namespace
+
 bool BandedLuSolver::factor_band(double* y) {
-  const int n = size_, kl = band_.lower, ku = band_.upper;
+  if (band_.lower == 5 && band_.upper == 5) return factor_band_in(FixedBand<5, 5>{}, y);
+  if (band_.lower == 2 && band_.upper == 2) return factor_band_in(FixedBand<2, 2>{}, y);
+  return factor_band_in(RuntimeBand{band_.lower, band_.upper}, y);
+}
+
+template <class Band>
+bool BandedLuSolver::factor_band_in(Band band, double* y) {
+  const int n = size_;
+  const int ku = band.upper;
   const std::size_t k = border_.size();
   const std::size_t stride = static_cast<std::size_t>(n);
   int farthest_pivot = 0;
   int last_column = 0;  // the last column the row interchanges so far reach (ju in dgbtf2)
-  for (int j = 0; j < n; ++j) {
+  // Column j's elimination with `below` subdiagonal entries (kl but in the last kl columns).
+  const auto eliminate = [&](int j, auto below) {
     if (k > 0 && border_index_[static_cast<std::size_t>(j)] >= 0) {  // a unit row and column: nothing to eliminate
       pivot_row_[static_cast<std::size_t>(j)] = j;
       inverse_pivot_[static_cast<std::size_t>(j)] = 1.0;
-      continue;
+      return true;
     }
-    const int below = std::min(kl, n - 1 - j);  // subdiagonal entries of column j
-    double* column = &at(j, j);                // column[r] = A(j + r, j)
+    double* column = &at(j, j);  // column[r] = A(j + r, j)
     int pivot = 0;
     for (int r = 1; r <= below; ++r)
       if (std::abs(column[r]) > std::abs(column[pivot])) pivot = r;
@@ -240,7 +285,7 @@ bool BandedLuSolver::factor_band(double* y) {
         wb[above] = sum * inverse;
       }
     }
-    if (below == 0) continue;
+    if (below == 0) return true;
     for (int r = 1; r <= below; ++r) column[r] *= inverse;  // the multipliers L(j + r, j)
     if (y != nullptr)
       for (int r = 1; r <= below; ++r) y[j + r] -= column[r] * y[j];
@@ -248,13 +293,28 @@ bool BandedLuSolver::factor_band(double* y) {
       double* zb = &z_[b * stride];
       for (int r = 1; r <= below; ++r) zb[j + r] -= column[r] * zb[j];
     }
-    for (int c = j + 1; c <= last_column; ++c) {
-      double* target = &at(j, c);  // target[r] = A(j + r, c)
-      const double f = target[0];
-      if (f == 0.0) continue;
-      for (int r = 1; r <= below; ++r) target[r] -= column[r] * f;
+    const auto update = [&](const double* multiplier) {  // multiplier[r] = L(j + r, j)
+      for (int c = j + 1; c <= last_column; ++c) {
+        double* target = &at(j, c);  // target[r] = A(j + r, c)
+        const double f = target[0];
+        if (f == 0.0) continue;
+        for (int r = 1; r <= below; ++r) target[r] -= multiplier[r] * f;
+      }
+    };
+    if constexpr (std::is_integral_v<decltype(below)>) {
+      update(column);
+    } else {  // the multipliers in registers: the compiler cannot tell they are not the targets
+      double multiplier[below + 1];
+      for (int r = 1; r <= below; ++r) multiplier[r] = column[r];
+      update(multiplier);
     }
-  }
+    return true;
+  };
+  const int full = std::max(0, n - static_cast<int>(band.lower));  // columns with all kl entries below
+  for (int j = 0; j < full; ++j)
+    if (!eliminate(j, band.lower)) return false;
+  for (int j = full; j < n; ++j)
+    if (!eliminate(j, n - 1 - j)) return false;
   // Row interchanges reach U's columns up to ku + pivot beyond the diagonal: without them U
   // has A's upper bandwidth, and the solve skips the fill rows, which stay zero.
   u_upper_ = std::min(kv_, ku + farthest_pivot);
@@ -329,7 +389,7 @@ bool BandedLuSolver::factorize_assembled(const Vector* b, Vector* x) {
   if (size_ < 0) throw Error("banded: factorize_assembled called before analyze");
   if (b != nullptr && b->size() != size_) throw Error("banded: right-hand side has the wrong size");
   if (bordered()) {  // the fallback's copy: factoring overwrites the assembled values
-    saved_band_ = lu_;
+    saved_band_.assign(lu_, lu_ + lu_size_);
     saved_far_ = far_values_;
   }
   if (b != nullptr) *x = *b;
@@ -344,14 +404,18 @@ bool BandedLuSolver::factorize_assembled(const Vector* b, Vector* x) {
 }
 
 void BandedLuSolver::forward_substitute(double* y) const {
-  const int n = size_, kl = band_.lower;
-  for (int j = 0; j < n; ++j) {  // L y = P b, interchanges applied as they were made
-    const int p = pivot_row_[static_cast<std::size_t>(j)];
-    if (p != j) std::swap(y[p], y[j]);
-    const int below = std::min(kl, n - 1 - j);
-    const double* column = &at(j, j);
-    for (int r = 1; r <= below; ++r) y[j + r] -= column[r] * y[j];
-  }
+  with_count(band_.lower, [&](auto kl) {
+    const int n = size_;
+    const auto step = [&](int j, auto below) {  // L y = P b, interchanges applied as they were made
+      const int p = pivot_row_[static_cast<std::size_t>(j)];
+      if (p != j) std::swap(y[p], y[j]);
+      const double* column = &at(j, j);
+      for (int r = 1; r <= below; ++r) y[j + r] -= column[r] * y[j];
+    };
+    const int full = std::max(0, n - static_cast<int>(kl));
+    for (int j = 0; j < full; ++j) step(j, kl);
+    for (int j = full; j < n; ++j) step(j, n - 1 - j);
+  });
 }
 
 void BandedLuSolver::finish_solve(double* y) {
@@ -375,16 +439,19 @@ void BandedLuSolver::finish_solve(double* y) {
 }
 
 void BandedLuSolver::back_substitute(double* y) const {
-  const int n = size_;
-  for (int j = n - 1; j >= 0; --j) {  // U x = y by columns; U has upper bandwidth u_upper ≤ kv
-    const double* column = &at(j, j);  // column[-s] = U(j − s, j)
-    const double xj = y[j] * inverse_pivot_[static_cast<std::size_t>(j)];
-    y[j] = xj;
-    const int above = std::min(u_upper_, j);
-    double* target = y + (j - above);  // y[j − above .. j − 1], in increasing order
-    const double* u = column - above;
-    for (int s = 0; s < above; ++s) target[s] -= u[s] * xj;
-  }
+  with_count(u_upper_, [&](auto upper) {  // U has upper bandwidth u_upper ≤ kv
+    const auto step = [&](int j, auto above) {  // U x = y by columns
+      const double* column = &at(j, j);  // column[-s] = U(j − s, j)
+      const double xj = y[j] * inverse_pivot_[static_cast<std::size_t>(j)];
+      y[j] = xj;
+      double* target = y + (j - above);  // y[j − above .. j − 1], in increasing order
+      const double* u = column - above;
+      for (int s = 0; s < above; ++s) target[s] -= u[s] * xj;
+    };
+    const int head = std::min(static_cast<int>(upper), size_);  // columns with fewer than u_upper rows above
+    for (int j = size_ - 1; j >= head; --j) step(j, upper);
+    for (int j = head - 1; j >= 0; --j) step(j, j);
+  });
 }
 
 void BandedLuSolver::solve(const Vector& b, Vector& x) {

@@ -72,7 +72,7 @@ class BandedLuSolver final : public LinearSolver {
   /// Entry (i, j) with in_band(i, j) goes to band_values()[j·band_stride() + band_diagonal() + i − j];
   /// every other band value must be zero (the kl rows on top of each column, which take the
   /// fill, included). The border's rows and columns are in the band like any other.
-  double* band_values() { return lu_.data(); }
+  double* band_values() { return lu_; }
   std::size_t band_stride() const { return ld_; }
   int band_diagonal() const { return kv_; }
   bool in_band(int i, int j) const { return i - j <= band_.lower && j - i <= band_.upper; }
@@ -111,6 +111,9 @@ class BandedLuSolver final : public LinearSolver {
   /// With y, applies each step's row interchange and elimination to y as well (L y = P y);
   /// with a border, to Z and W too.
   bool factor_band(double* y);
+  /// factor_band with the bandwidths of `band` (compile-time constants where they are common).
+  template <class Band>
+  bool factor_band_in(Band band, double* y);
   /// Factors the loaded band and the border; `original` is A for the fallback (nullptr: built
   /// from the saved copy of the assembled values).
   bool factor_loaded(const SparseMatrix* original, double* y);
@@ -127,7 +130,9 @@ class BandedLuSolver final : public LinearSolver {
   int kv_ = 0;
   int u_upper_ = 0;  ///< U's upper bandwidth after the last factorization: ku plus the farthest row interchange
   std::size_t ld_ = 0;
-  std::vector<double> lu_;
+  std::vector<double> lu_storage_;  ///< the band, and a cache line's room to place it in (lu_)
+  double* lu_ = nullptr;
+  std::size_t lu_size_ = 0;
   std::vector<int> pivot_row_;  ///< row interchanged with row j at step j
   std::vector<double> inverse_pivot_;  ///< 1 / U(j, j)
   double smallest_pivot_ = 0.0, largest_pivot_ = 0.0;

@@ -30,8 +30,8 @@ struct GaussPoint {
 };
 
 /// Two-node element, linear N1 = 1 − ξ, N2 = ξ, one Gauss point ξ = 1/2, weight 1.
-GaussPoint<2> linear_gauss_point(double length) {
-  return {{0.5, 0.5}, {-1.0 / length, 1.0 / length}, length};
+GaussPoint<2> linear_gauss_point(const StraightReference& reference) {
+  return {{0.5, 0.5}, {-reference.inverse_length, reference.inverse_length}, reference.length};
 }
 
 /// Three-node element (end, middle, end), quadratic N1 = (1 − ξ)(1 − 2ξ), N2 = 4ξ(1 − ξ),
@@ -57,36 +57,40 @@ Eigen::Vector3d section_stiffness(const SvqBeamSection& section) {
           section.E * section.I};
 }
 
-/// The current configuration at a Gauss point.
+/// The current configuration at a Gauss point. Scalars rather than Eigen 2-vectors: packing
+/// the scalars sin β, cos β and the caller's d entries into vector registers through the
+/// stack stalls on store forwarding, which cost more than this kernel's arithmetic.
 struct Kinematics {
-  Eigen::Vector2d phi_slope;  ///< φ' = t0 + Σ N_a' u_a
-  Eigen::Vector2d a1;         ///< (cos β, sin β)
-  Eigen::Vector2d a2;         ///< (−sin β, cos β)
-  Eigen::Vector3d strains;    ///< (Γ1, Γ2, κ)
+  double phi_x, phi_y;  ///< φ' = t0 + Σ N_a' u_a
+  double cos_beta;      ///< a1 = (cos β, sin β), a2 = (−sin β, cos β)
+  double sin_beta;
+  double gamma1;  ///< Γ1 = φ'·a1 − 1
+  double gamma2;  ///< Γ2 = φ'·a2
+  double kappa;   ///< κ = θ'
 };
 
 template <int NumNodes>
 Kinematics kinematics_at(const GaussPoint<NumNodes>& point, const StraightReference& reference,
                          const LocalVector<NumNodes>& d) {
-  Eigen::Vector2d phi_slope = reference.tangent;  // X' = t0
-  double theta = 0.0;                             // θ = Σ N_a θ_a
-  double kappa = 0.0;                             // κ = θ' = Σ N_a' θ_a
-  for (int a = 0; a < NumNodes; ++a) {
-    const auto node = d.template segment<kDofsPerNode>(kDofsPerNode * a);
-    phi_slope += point.shape_slope[a] * node.template head<2>();
-    theta += point.shape[a] * node(2);
-    kappa += point.shape_slope[a] * node(2);
+  double phi_x = reference.tangent.x(), phi_y = reference.tangent.y();  // X' = t0
+  double theta = 0.0;                                                   // θ = Σ N_a θ_a
+  double kappa = 0.0;                                                   // κ = θ' = Σ N_a' θ_a
+  const double* node = d.data();
+  for (int a = 0; a < NumNodes; ++a, node += kDofsPerNode) {
+    phi_x += point.shape_slope[a] * node[0];
+    phi_y += point.shape_slope[a] * node[1];
+    theta += point.shape[a] * node[2];
+    kappa += point.shape_slope[a] * node[2];
   }
   const double beta = reference.angle + theta;
-  const double cos_beta = std::cos(beta);
-  const double sin_beta = std::sin(beta);
   Kinematics kin;
-  kin.phi_slope = phi_slope;
-  kin.a1 = {cos_beta, sin_beta};
-  kin.a2 = {-sin_beta, cos_beta};
-  kin.strains = {phi_slope.dot(kin.a1) - 1.0,  // Γ1 = φ'·a1 − 1
-                 phi_slope.dot(kin.a2),        // Γ2 = φ'·a2
-                 kappa};                       // κ  = θ'
+  kin.phi_x = phi_x;
+  kin.phi_y = phi_y;
+  kin.cos_beta = std::cos(beta);
+  kin.sin_beta = std::sin(beta);
+  kin.gamma1 = phi_x * kin.cos_beta + phi_y * kin.sin_beta - 1.0;
+  kin.gamma2 = phi_x * -kin.sin_beta + phi_y * kin.cos_beta;
+  kin.kappa = kappa;
   return kin;
 }
 
@@ -115,21 +119,22 @@ void add_gauss_point(const GaussPoint<NumNodes>& point, const Eigen::Vector3d& s
                      Eigen::Map<LocalMatrix<NumNodes>>* k) {
   constexpr int n = kDofsPerNode * NumNodes;
   const Kinematics kin = kinematics_at(point, reference, d);
-  const Eigen::Vector3d sigma = stiffness.cwiseProduct(kin.strains);  // (N, V, M)
+  const double normal = stiffness(0) * kin.gamma1, shear = stiffness(1) * kin.gamma2,
+               moment = stiffness(2) * kin.kappa;  // σ = (N, V, M)
   const double w = point.weight;
   // The columns of B for node a: b0 = δΓ1, b1 = δΓ2 rows; δκ has N_a' at the rotation only.
   double b0[n] = {}, b1[n] = {};
   for (int a = 0; a < NumNodes; ++a) {
     const double dn = point.shape_slope[a], sh = point.shape[a];
-    b0[3 * a] = dn * kin.a1.x();
-    b0[3 * a + 1] = dn * kin.a1.y();
-    b0[3 * a + 2] = sh * kin.strains(1);
-    b1[3 * a] = dn * kin.a2.x();
-    b1[3 * a + 1] = dn * kin.a2.y();
-    b1[3 * a + 2] = -sh * (1.0 + kin.strains(0));
+    b0[3 * a] = dn * kin.cos_beta;
+    b0[3 * a + 1] = dn * kin.sin_beta;
+    b0[3 * a + 2] = sh * kin.gamma2;
+    b1[3 * a] = dn * -kin.sin_beta;
+    b1[3 * a + 1] = dn * kin.cos_beta;
+    b1[3 * a + 2] = -sh * (1.0 + kin.gamma1);
   }
-  for (int i = 0; i < n; ++i) p(i) += w * (b0[i] * sigma(0) + b1[i] * sigma(1));
-  for (int a = 0; a < NumNodes; ++a) p(3 * a + 2) += w * point.shape_slope[a] * sigma(2);
+  for (int i = 0; i < n; ++i) p(i) += w * (b0[i] * normal + b1[i] * shear);
+  for (int a = 0; a < NumNodes; ++a) p(3 * a + 2) += w * point.shape_slope[a] * moment;
   if (k == nullptr) return;
 
   // Material part w (EA b0 b0ᵀ + GA b1 b1ᵀ + EI b2 b2ᵀ), symmetric: the upper triangle, then mirrored.
@@ -146,10 +151,12 @@ void add_gauss_point(const GaussPoint<NumNodes>& point, const Eigen::Vector3d& s
     for (int b = a; b < NumNodes; ++b) K(3 * a + 2, 3 * b + 2) += ei * point.shape_slope[a] * point.shape_slope[b];
   // Geometric part w (g hᵀ + h gᵀ − c h hᵀ): g = (N_a' ω, 0) per node, h = (0, 0, N_a), with
   // ω = N a2 − V a1 and c = φ'·(N a1 + V a2).
-  const Eigen::Vector2d omega = sigma(0) * kin.a2 - sigma(1) * kin.a1;
-  const double c = w * kin.phi_slope.dot(sigma(0) * kin.a1 + sigma(1) * kin.a2);
+  const double omega_x = normal * -kin.sin_beta - shear * kin.cos_beta;
+  const double omega_y = normal * kin.cos_beta - shear * kin.sin_beta;
+  const double c = w * (kin.phi_x * (normal * kin.cos_beta + shear * -kin.sin_beta) +
+                        kin.phi_y * (normal * kin.sin_beta + shear * kin.cos_beta));
   for (int a = 0; a < NumNodes; ++a) {
-    const double ga_x = w * point.shape_slope[a] * omega.x(), ga_y = w * point.shape_slope[a] * omega.y();
+    const double ga_x = w * point.shape_slope[a] * omega_x, ga_y = w * point.shape_slope[a] * omega_y;
     for (int b = 0; b < NumNodes; ++b) {
       // translation of a with rotation of b: in the upper triangle when 3a + t < 3b + 2
       const double hb = point.shape[b];
@@ -172,9 +179,9 @@ SectionResultants resultants_at(const GaussPoint<NumNodes>& point, const SvqBeam
                                 const StraightReference& reference,
                                 const LocalVector<NumNodes>& d) {
   const Kinematics kin = kinematics_at(point, reference, d);
-  const Eigen::Vector3d resultants = section_stiffness(section).cwiseProduct(kin.strains);
-  return {resultants(0), resultants(1), resultants(2),
-          kin.strains(0), kin.strains(1), kin.strains(2)};
+  const Eigen::Vector3d stiffness = section_stiffness(section);
+  return {stiffness(0) * kin.gamma1, stiffness(1) * kin.gamma2, stiffness(2) * kin.kappa,
+          kin.gamma1, kin.gamma2, kin.kappa};
 }
 
 /// Fills the column-major mass matrix from the nodal weights W (∫ N_a N_b ds, or its lumped
@@ -231,6 +238,7 @@ StraightReference::StraightReference(const Eigen::Vector2d& first, const Eigen::
   if (!(length > 0.0) || !std::isfinite(length)) {
     throw std::invalid_argument("svq beam: element has zero (or non-finite) length");
   }
+  inverse_length = 1.0 / length;
   tangent = chord / length;
   angle = std::atan2(chord.y(), chord.x());
 }
@@ -262,7 +270,7 @@ void SvqBeam2d::evaluate(const ElementEvaluation& e) const {
   Eigen::Map<LocalVector<num_nodes>> p(e.p.data());
   p.setZero();
   const Eigen::Vector3d stiffness = section_stiffness(section_);
-  const GaussPoint<num_nodes> point = linear_gauss_point(reference_.length);
+  const GaussPoint<num_nodes> point = linear_gauss_point(reference_);
   if (e.k.empty()) {
     add_gauss_point<num_nodes>(point, stiffness, reference_, d, p, nullptr);
   } else {
@@ -277,7 +285,7 @@ SectionResultants SvqBeam2d::section_resultants(std::span<const double> d) const
     throw std::invalid_argument("svq beam: section_resultants needs 6 local DOFs");
   }
   const Eigen::Map<const LocalVector<num_nodes>> local(d.data());
-  return resultants_at<num_nodes>(linear_gauss_point(reference_.length), section_, reference_,
+  return resultants_at<num_nodes>(linear_gauss_point(reference_), section_, reference_,
                                   local);
 }
 
@@ -670,12 +678,12 @@ double stored_energy(const std::array<GaussPoint<NumNodes>, NumPoints>& points,
 
 void SvqBeam2d::algorithmic_force(std::span<const double> d0, std::span<const double> d1,
                                   std::span<double> p, std::span<double> k) const {
-  const std::array<GaussPoint<num_nodes>, 1> points{linear_gauss_point(reference_.length)};
+  const std::array<GaussPoint<num_nodes>, 1> points{linear_gauss_point(reference_)};
   add_algorithmic_force<num_nodes>(points, section_, reference_, d0, d1, p, k);
 }
 
 double SvqBeam2d::strain_energy(std::span<const double> d) const {
-  const std::array<GaussPoint<num_nodes>, 1> points{linear_gauss_point(reference_.length)};
+  const std::array<GaussPoint<num_nodes>, 1> points{linear_gauss_point(reference_)};
   return stored_energy<num_nodes>(points, section_, reference_, d);
 }
 

@@ -56,6 +56,7 @@ struct StraightReference {
   Eigen::Vector2d X1;       ///< first end node
   Eigen::Vector2d tangent;  ///< unit vector t0 = (X2 − X1) / L0 = (cos α0, sin α0)
   double length;            ///< L0
+  double inverse_length;    ///< 1 / L0, kept: a division costs an element evaluation's time
   double angle;             ///< α0 = atan2 of X2 − X1
 };
 
