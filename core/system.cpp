@@ -433,6 +433,20 @@ void System::add_element_matrix(std::size_t s, std::size_t e, std::span<const in
   }
 }
 
+namespace {
+
+// How many elements ahead the serial assembly prefetches an element's object, and how many of
+// its first cache lines (a plane beam's object: some 170 bytes).
+constexpr std::size_t kPrefetchElements = 8;
+constexpr int kPrefetchObjectLines = 3;
+
+void prefetch_object(const void* object) {
+  const char* bytes = static_cast<const char*>(object);
+  for (int line = 0; line < kPrefetchObjectLines; ++line) __builtin_prefetch(bytes + 64 * line);
+}
+
+}  // namespace
+
 void System::add_element_set(std::size_t s, const Vector& d, const Vector& v, Vector& force,
                              const MatrixCoefficients* coefficients) {
   const auto order = assembler_.element_order(s);
@@ -441,7 +455,13 @@ void System::add_element_set(std::size_t s, const Vector& d, const Vector& v, Ve
     // Element order: one thread gives bitwise the results of the serial code before threads.
     if (start_columns) start_column_ranges(s, 0);
     const std::size_t count = model_.element_sets[s].elements.size();
-    for (std::size_t e = 0; e < count; ++e) add_element(s, e, element_scratch_[s], d, v, force, coefficients);
+    const auto& elements = model_.element_sets[s].elements;
+    for (std::size_t e = 0; e < count; ++e) {
+      // Each element is an object of its own on the heap, among the model's other allocations:
+      // no prefetcher follows them, and a million of them miss the cache one by one.
+      if (e + kPrefetchElements < count) prefetch_object(elements[e + kPrefetchElements].get());
+      add_element(s, e, element_scratch_[s], d, v, force, coefficients);
+    }
     return;
   }
 #ifdef STRAND_HAVE_OPENMP

@@ -71,11 +71,11 @@ struct Kinematics {
 
 template <int NumNodes>
 Kinematics kinematics_at(const GaussPoint<NumNodes>& point, const StraightReference& reference,
-                         const LocalVector<NumNodes>& d) {
+                         const double* d) {  // the 3·NumNodes local DOFs
   double phi_x = reference.tangent.x(), phi_y = reference.tangent.y();  // X' = t0
   double theta = 0.0;                                                   // θ = Σ N_a θ_a
   double kappa = 0.0;                                                   // κ = θ' = Σ N_a' θ_a
-  const double* node = d.data();
+  const double* node = d;
   for (int a = 0; a < NumNodes; ++a, node += kDofsPerNode) {
     phi_x += point.shape_slope[a] * node[0];
     phi_y += point.shape_slope[a] * node[1];
@@ -114,7 +114,7 @@ Kinematics kinematics_at(const GaussPoint<NumNodes>& point, const StraightRefere
 /// triangle is summed and mirrored (k must be symmetric on entry: zero, or earlier points').
 template <int NumNodes>
 void add_gauss_point(const GaussPoint<NumNodes>& point, const Eigen::Vector3d& stiffness,
-                     const StraightReference& reference, const LocalVector<NumNodes>& d,
+                     const StraightReference& reference, const double* d,
                      Eigen::Map<LocalVector<NumNodes>>& p,
                      Eigen::Map<LocalMatrix<NumNodes>>* k) {
   constexpr int n = kDofsPerNode * NumNodes;
@@ -177,7 +177,7 @@ void add_gauss_point(const GaussPoint<NumNodes>& point, const Eigen::Vector3d& s
 template <int NumNodes>
 SectionResultants resultants_at(const GaussPoint<NumNodes>& point, const SvqBeamSection& section,
                                 const StraightReference& reference,
-                                const LocalVector<NumNodes>& d) {
+                                const double* d) {
   const Kinematics kin = kinematics_at(point, reference, d);
   const Eigen::Vector3d stiffness = section_stiffness(section);
   return {stiffness(0) * kin.gamma1, stiffness(1) * kin.gamma2, stiffness(2) * kin.kappa,
@@ -272,11 +272,11 @@ void SvqBeam2d::evaluate(const ElementEvaluation& e) const {
   const Eigen::Vector3d stiffness = section_stiffness(section_);
   const GaussPoint<num_nodes> point = linear_gauss_point(reference_);
   if (e.k.empty()) {
-    add_gauss_point<num_nodes>(point, stiffness, reference_, d, p, nullptr);
+    add_gauss_point<num_nodes>(point, stiffness, reference_, d.data(), p, nullptr);
   } else {
     Eigen::Map<LocalMatrix<num_nodes>> k(e.k.data());
     k.setZero();
-    add_gauss_point<num_nodes>(point, stiffness, reference_, d, p, &k);
+    add_gauss_point<num_nodes>(point, stiffness, reference_, d.data(), p, &k);
   }
 }
 
@@ -284,9 +284,7 @@ SectionResultants SvqBeam2d::section_resultants(std::span<const double> d) const
   if (d.size() != static_cast<std::size_t>(num_dofs)) {
     throw std::invalid_argument("svq beam: section_resultants needs 6 local DOFs");
   }
-  const Eigen::Map<const LocalVector<num_nodes>> local(d.data());
-  return resultants_at<num_nodes>(linear_gauss_point(reference_), section_, reference_,
-                                  local);
+  return resultants_at<num_nodes>(linear_gauss_point(reference_), section_, reference_, d.data());
 }
 
 std::vector<std::string> SvqBeam2d::result_names() const { return {"N", "V", "M"}; }
@@ -336,13 +334,13 @@ void SvqBeam2d3::evaluate(const ElementEvaluation& e) const {
   const auto points = quadratic_gauss_points(reference_.length);
   if (e.k.empty()) {
     for (const auto& point : points) {
-      add_gauss_point<num_nodes>(point, stiffness, reference_, d, p, nullptr);
+      add_gauss_point<num_nodes>(point, stiffness, reference_, d.data(), p, nullptr);
     }
   } else {
     Eigen::Map<LocalMatrix<num_nodes>> k(e.k.data());
     k.setZero();
     for (const auto& point : points) {
-      add_gauss_point<num_nodes>(point, stiffness, reference_, d, p, &k);
+      add_gauss_point<num_nodes>(point, stiffness, reference_, d.data(), p, &k);
     }
   }
 }
@@ -354,8 +352,8 @@ std::array<SectionResultants, SvqBeam2d3::num_gauss_points> SvqBeam2d3::section_
   }
   const Eigen::Map<const LocalVector<num_nodes>> local(d.data());
   const auto points = quadratic_gauss_points(reference_.length);
-  return {resultants_at<num_nodes>(points[0], section_, reference_, local),
-          resultants_at<num_nodes>(points[1], section_, reference_, local)};
+  return {resultants_at<num_nodes>(points[0], section_, reference_, local.data()),
+          resultants_at<num_nodes>(points[1], section_, reference_, local.data())};
 }
 
 std::vector<std::string> SvqBeam2d3::result_names() const {

@@ -39,30 +39,41 @@ StepReport NewmarkIntegrator::step(System& system, State& state, double dt) {
 
   // Predictors, Eqs. 15–16 (there with a(0) = 0): d(0) = d_n + Δt v_n + Δt²[(1/2 − β) a_n + β a(0)],
   // v(0) = v_n + Δt[(1 − γ) a_n + γ a(0)].
-  d_ = state.d + dt * state.v + (0.5 * dt * dt * (1.0 - 2.0 * s_.beta)) * state.a;
-  v_ = state.v + (dt * (1.0 - s_.gamma)) * state.a;
-  if (s_.predictor == Predictor::zero) {
-    a_.setZero();
-  } else {
-    a_ = s_.predictor == Predictor::two_step && has_before_ ? a_before_ : state.a;
-    d_ += bdt2 * a_;
-    v_ += gdt * a_;
+  // One pass over the vectors (a large model's step is bound by memory traffic), the same
+  // arithmetic as d_ = d + Δt v + c a, then d_ += βΔt² a(0).
+  const double half_dt2 = 0.5 * dt * dt * (1.0 - 2.0 * s_.beta), dt_rest = dt * (1.0 - s_.gamma);
+  const bool zero_start = s_.predictor == Predictor::zero;
+  const Vector& start = s_.predictor == Predictor::two_step && has_before_ ? a_before_ : state.a;
+  for (Eigen::Index i = 0; i < d_.size(); ++i) {
+    const double an = state.a[i], a0 = zero_start ? 0.0 : start[i];
+    a_[i] = a0;
+    d_[i] = state.d[i] + dt * state.v[i] + half_dt2 * an;
+    v_[i] = state.v[i] + dt_rest * an;
+    if (!zero_start) {
+      d_[i] += bdt2 * a0;
+      v_[i] += gdt * a0;
+    }
   }
 
   StepReport report = alpha_family::solve_newton(
       system, s_.newton, r_, da_, [&](bool tangent) { return residual(system, t1, tangent ? &coefficients : nullptr); },
       [&](double length) {  // Eqs. 19–21 along λΔa: a += λΔa, d += λβΔt²Δa, v += λγΔtΔa
-        d_ += (length * bdt2) * da_;
-        v_ += (length * gdt) * da_;
-        a_ += length * da_;
+        const double cd = length * bdt2, cv = length * gdt;
+        for (Eigen::Index i = 0; i < da_.size(); ++i) {
+          d_[i] += cd * da_[i];
+          v_[i] += cv * da_[i];
+          a_[i] += length * da_[i];
+        }
       });
   if (!report.converged) return report;  // state unchanged
+  // The iterates become the state by exchanging buffers (d_, v_, a_ are set afresh by the
+  // next step's predictor).
   state.t = t1;
-  state.d = d_;
-  state.v = v_;
-  if (s_.predictor == Predictor::two_step) a_before_ = state.a;
+  state.d.swap(d_);
+  state.v.swap(v_);
+  if (s_.predictor == Predictor::two_step) a_before_.swap(state.a);  // a_{n−1} = a_n
   has_before_ = true;
-  state.a = a_;
+  state.a.swap(a_);
   return report;
 }
 
