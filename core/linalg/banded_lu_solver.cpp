@@ -136,7 +136,6 @@ void BandedLuSolver::analyze(const SparseMatrix& a) {
   const std::size_t line_offset = reinterpret_cast<std::uintptr_t>(lu_storage_.data() + first_u) % 64 / sizeof(double);
   lu_ = lu_storage_.data() + (kLine - line_offset) % kLine;
   pivot_row_.assign(static_cast<std::size_t>(size_), 0);
-  inverse_pivot_.assign(static_cast<std::size_t>(size_), 0.0);
   pattern_ = k > 0 ? a : SparseMatrix();
   saved_band_.clear();
   saved_far_.clear();
@@ -243,14 +242,14 @@ void with_count(int count, F&& f) {
 
 }  // namespace
 
-bool BandedLuSolver::factor_band(double* y) {
-  if (band_.lower == 5 && band_.upper == 5) return factor_band_in(FixedBand<5, 5>{}, y);
-  if (band_.lower == 2 && band_.upper == 2) return factor_band_in(FixedBand<2, 2>{}, y);
-  return factor_band_in(RuntimeBand{band_.lower, band_.upper}, y);
+bool BandedLuSolver::factor_band(double* y, const double* source) {
+  if (band_.lower == 5 && band_.upper == 5) return factor_band_in(FixedBand<5, 5>{}, y, source);
+  if (band_.lower == 2 && band_.upper == 2) return factor_band_in(FixedBand<2, 2>{}, y, source);
+  return factor_band_in(RuntimeBand{band_.lower, band_.upper}, y, source);
 }
 
 template <class Band>
-bool BandedLuSolver::factor_band_in(Band band, double* y) {
+bool BandedLuSolver::factor_band_in(Band band, double* y, const double* source) {
   const int n = size_;
   const int ku = band.upper;
   const std::size_t k = border_.size();
@@ -261,8 +260,7 @@ bool BandedLuSolver::factor_band_in(Band band, double* y) {
   // Column j's elimination with `below` subdiagonal entries (kl but in the last kl columns).
   const auto eliminate = [&](int j, auto below) {
     if (k > 0 && border_index_[static_cast<std::size_t>(j)] >= 0) {  // a unit row and column: nothing to eliminate
-      pivot_row_[static_cast<std::size_t>(j)] = j;
-      inverse_pivot_[static_cast<std::size_t>(j)] = 1.0;
+      pivot_row_[static_cast<std::size_t>(j)] = j;  // its diagonal 1 is its own inverse
       return true;
     }
     double* column = &at(j, j);  // column[r] = A(j + r, j)
@@ -287,7 +285,7 @@ bool BandedLuSolver::factor_band_in(Band band, double* y) {
       for (std::size_t b = 0; b < k; ++b) std::swap(z_[b * stride + j], z_[b * stride + j + pivot]);
     }
     const double inverse = 1.0 / u;
-    inverse_pivot_[static_cast<std::size_t>(j)] = inverse;
+    column[0] = inverse;  // U's diagonal kept as its inverse: the back substitution's factor, in its cache line
     if (k > 0) {  // Uᵀ W = A21ᵀ, row j: U's column j is complete now (rows above j are final)
       const int above = std::min(j, ku + farthest_pivot);
       const double* u_column = column - above;  // u_column[s] = U(j − above + s, j)
@@ -324,8 +322,12 @@ bool BandedLuSolver::factor_band_in(Band band, double* y) {
     return true;
   };
   const int full = std::max(0, n - static_cast<int>(band.lower));  // columns with all kl entries below
-  for (int j = 0; j < full; ++j)
+  // With source, y's entry i is copied from it when column i − kl first reaches it.
+  if (source != nullptr) std::copy_n(source, std::min(static_cast<int>(band.lower), n), y);
+  for (int j = 0; j < full; ++j) {
+    if (source != nullptr) y[j + band.lower] = source[j + band.lower];
     if (!eliminate(j, band.lower)) return false;
+  }
   for (int j = full; j < n; ++j)
     if (!eliminate(j, n - 1 - j)) return false;
   // Row interchanges reach U's columns up to ku + pivot beyond the diagonal: without them U
@@ -356,13 +358,13 @@ bool BandedLuSolver::factor_with_fallback(const SparseMatrix* original) {
   return factorized_;
 }
 
-bool BandedLuSolver::factor_loaded(const SparseMatrix* original, double* y) {
+bool BandedLuSolver::factor_loaded(const SparseMatrix* original, double* y, const double* source) {
   factorized_ = false;
   use_fallback_ = false;
   smallest_pivot_ = INFINITY;
   largest_pivot_ = 0.0;
   if (!bordered()) {
-    factorized_ = factor_band(y) && smallest_pivot_ / largest_pivot_ >= kSingularPivotRatio;
+    factorized_ = factor_band(y, source) && smallest_pivot_ / largest_pivot_ >= kSingularPivotRatio;
     return factorized_;
   }
   extract_border(y);
@@ -405,8 +407,16 @@ bool BandedLuSolver::factorize_assembled(const Vector* b, Vector* x) {
     saved_band_.assign(lu_, lu_ + lu_size_);
     saved_far_ = far_values_;
   }
-  if (b != nullptr) *x = *b;
-  const bool ok = factor_loaded(nullptr, b != nullptr ? x->data() : nullptr);
+  // Without a border, x takes b's entries as the elimination reaches them (one pass less);
+  // the border's extraction needs all of y first.
+  const double* source = nullptr;
+  if (b != nullptr && bordered()) {
+    *x = *b;
+  } else if (b != nullptr) {
+    x->resize(size_);
+    source = b->data();
+  }
+  const bool ok = factor_loaded(nullptr, b != nullptr ? x->data() : nullptr, source);
   if (ok && b != nullptr) {
     if (use_fallback_)
       fallback_->solve(*b, *x);
@@ -457,7 +467,7 @@ void BandedLuSolver::back_substitute(double* y) const {
       const double* column = &at(j, j);  // column[-s] = U(j − s, j)
       if (stream && j >= kPrefetchColumns)  // the line of U's rows kPrefetchColumns columns on
         __builtin_prefetch(column - kPrefetchColumns * static_cast<std::ptrdiff_t>(ld_) - above);
-      const double xj = y[j] * inverse_pivot_[static_cast<std::size_t>(j)];
+      const double xj = y[j] * column[0];  // column[0] = 1 / U(j, j)
       y[j] = xj;
       double* target = y + (j - above);  // y[j − above .. j − 1], in increasing order
       const double* u = column - above;

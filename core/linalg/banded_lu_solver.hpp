@@ -97,7 +97,7 @@ class BandedLuSolver final : public LinearSolver {
  private:
   // Column j of the band holds A(i, j) for j − ku − kl <= i <= j + kl at lu_[j·ld + kv + i − j],
   // kv = ku + kl (the top kl rows of each column take the fill-in that row interchanges bring
-  // into U).
+  // into U). Factored, it holds U's column above the diagonal, 1 / U(j, j) on it, and L's below.
   double& at(int i, int j) { return lu_[static_cast<std::size_t>(j) * ld_ + kv_ + i - j]; }
   const double& at(int i, int j) const { return lu_[static_cast<std::size_t>(j) * ld_ + kv_ + i - j]; }
   bool bordered() const { return !border_.empty(); }
@@ -110,13 +110,15 @@ class BandedLuSolver final : public LinearSolver {
   /// Factors Ã11 in the band; false on a zero or non-finite pivot. Updates the pivot extremes.
   /// With y, applies each step's row interchange and elimination to y as well (L y = P y);
   /// with a border, to Z and W too.
-  bool factor_band(double* y);
+  /// With source (no border only), y's entries are taken from source as the elimination first
+  /// reaches them: y need not hold them on entry (and may be source itself).
+  bool factor_band(double* y, const double* source = nullptr);
   /// factor_band with the bandwidths of `band` (compile-time constants where they are common).
   template <class Band>
-  bool factor_band_in(Band band, double* y);
+  bool factor_band_in(Band band, double* y, const double* source);
   /// Factors the loaded band and the border; `original` is A for the fallback (nullptr: built
   /// from the saved copy of the assembled values).
-  bool factor_loaded(const SparseMatrix* original, double* y);
+  bool factor_loaded(const SparseMatrix* original, double* y, const double* source = nullptr);
   bool factor_with_fallback(const SparseMatrix* original);
   /// L y = P y with the band factors.
   void forward_substitute(double* y) const;
@@ -134,7 +136,6 @@ class BandedLuSolver final : public LinearSolver {
   double* lu_ = nullptr;
   std::size_t lu_size_ = 0;
   std::vector<int> pivot_row_;  ///< row interchanged with row j at step j
-  std::vector<double> inverse_pivot_;  ///< 1 / U(j, j)
   double smallest_pivot_ = 0.0, largest_pivot_ = 0.0;
   // The far entries (outside the band), in column order of the analysed pattern.
   std::vector<int> far_row_, far_column_;
