@@ -3,12 +3,10 @@
 #include <iostream>
 
 #include "apps/strand/commands.hpp"
-#include "apps/strand/huge_pages.hpp"
 #include "core/error.hpp"
 
 int main(int argc, char** argv) {
   using namespace strand::cli;
-  reexec_with_huge_pages(argv);
   CLI::App app{"strand — nonlinear structural dynamics with run-time plugins"};
   app.require_subcommand(1);
 
