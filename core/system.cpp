@@ -264,7 +264,11 @@ void System::start_band_columns(int first, int last) {
       std::fill(column, column + band_stride_, 0.0);
     double* diagonal = column + band_diagonal_ - j;  // diagonal[i] = J(i, j)
     for (int k = start[j]; k < start[j + 1]; ++k) diagonal[row[k]] = mass * value[k];
-    if (band_inertia_ != nullptr) subtract_mass_column(j, (*band_inertia_)[j], band_force_->data());
+    if (band_inertia_ != nullptr) {  // subtract_mass_column, here where the column's entries are at hand
+      const double aj = (*band_inertia_)[j];
+      double* r = band_force_->data();
+      for (int k = start[j]; k < start[j + 1]; ++k) r[row[k]] -= value[k] * aj;
+    }
   }
 }
 
@@ -350,11 +354,17 @@ void System::add_element(std::size_t s, std::size_t e, ElementScratch& x, const 
   const auto& set = model_.element_sets[s];
   const std::size_t n = set.dofs_per_element;
   const auto element_dofs = set.element_dofs(e);
+  // Raw pointers: through the vectors the compiler reloads every data pointer after each store.
+  const double* d_values = d.data();
+  const double* v_values = v.data();
+  int* eqs = x.eq.data();
+  double* xd = x.d.data();
+  double* xv = x.v.data();
   for (std::size_t a = 0; a < n; ++a) {
     const DofId dof = element_dofs[a];
-    const int eq = x.eq[a] = dofs_.equation(dof);
-    x.d[a] = eq >= 0 ? d[eq] : eliminated(eliminated_d_, dof);
-    x.v[a] = eq >= 0 ? v[eq] : eliminated(eliminated_v_, dof);
+    const int eq = eqs[a] = dofs_.equation(dof);
+    xd[a] = eq >= 0 ? d_values[eq] : eliminated(eliminated_d_, dof);
+    xv[a] = eq >= 0 ? v_values[eq] : eliminated(eliminated_v_, dof);
   }
   ElementEvaluation eval{x.d, x.v, x.p, {}, {}};
   if (coefficients) {
@@ -362,11 +372,14 @@ void System::add_element(std::size_t s, std::size_t e, ElementScratch& x, const 
     if (set.velocity_dependent) eval.c = x.c;
   }
   set.elements[e]->evaluate(eval);
+  double* f = force.data();
+  double* magnitude = force_magnitude_.data();
+  const double* xp = x.p.data();
   for (std::size_t a = 0; a < n; ++a) {
-    const int eq = x.eq[a];
+    const int eq = eqs[a];
     if (eq < 0) continue;
-    force[eq] -= x.p[a];
-    force_magnitude_[eq] += std::abs(x.p[a]);
+    f[eq] -= xp[a];
+    magnitude[eq] += std::abs(xp[a]);
   }
   if (!coefficients) return;
   if (measure_roundoff_) add_stiffness_magnitude(s, e, x);

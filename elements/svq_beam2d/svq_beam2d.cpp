@@ -112,7 +112,9 @@ Kinematics kinematics_at(const GaussPoint<NumNodes>& point, const StraightRefere
 /// 3n × 3n products: B's κ row has only the rotation entries N_a', and K_geometric couples a
 /// translation only to a rotation and a rotation to a rotation; K is symmetric, so the upper
 /// triangle is summed and mirrored (k must be symmetric on entry: zero, or earlier points').
-template <int NumNodes>
+/// First: the element's first Gauss point, which writes p and k instead of adding to them (no
+/// zeroing beforehand; the same values).
+template <int NumNodes, bool First = false>
 void add_gauss_point(const GaussPoint<NumNodes>& point, const Eigen::Vector3d& stiffness,
                      const StraightReference& reference, const double* d,
                      Eigen::Map<LocalVector<NumNodes>>& p,
@@ -133,7 +135,13 @@ void add_gauss_point(const GaussPoint<NumNodes>& point, const Eigen::Vector3d& s
     b1[3 * a + 1] = dn * kin.cos_beta;
     b1[3 * a + 2] = -sh * (1.0 + kin.gamma1);
   }
-  for (int i = 0; i < n; ++i) p(i) += w * (b0[i] * normal + b1[i] * shear);
+  for (int i = 0; i < n; ++i) {
+    const double pi = w * (b0[i] * normal + b1[i] * shear);
+    if constexpr (First)
+      p(i) = pi;
+    else
+      p(i) += pi;
+  }
   for (int a = 0; a < NumNodes; ++a) p(3 * a + 2) += w * point.shape_slope[a] * moment;
   if (k == nullptr) return;
 
@@ -146,7 +154,13 @@ void add_gauss_point(const GaussPoint<NumNodes>& point, const Eigen::Vector3d& s
   }
   auto& K = *k;
   for (int j = 0; j < n; ++j)
-    for (int i = 0; i <= j; ++i) K(i, j) += c0[i] * b0[j] + c1[i] * b1[j];
+    for (int i = 0; i <= j; ++i) {
+      const double kij = c0[i] * b0[j] + c1[i] * b1[j];
+      if constexpr (First)
+        K(i, j) = kij;  // every entry of the upper triangle; the mirror writes the lower
+      else
+        K(i, j) += kij;
+    }
   for (int a = 0; a < NumNodes; ++a)
     for (int b = a; b < NumNodes; ++b) K(3 * a + 2, 3 * b + 2) += ei * point.shape_slope[a] * point.shape_slope[b];
   // Geometric part w (g hᵀ + h gᵀ − c h hᵀ): g = (N_a' ω, 0) per node, h = (0, 0, N_a), with
@@ -268,15 +282,13 @@ void SvqBeam2d::evaluate(const ElementEvaluation& e) const {
   assert(e.k.empty() || e.k.size() == static_cast<std::size_t>(num_dofs * num_dofs));
   const Eigen::Map<const LocalVector<num_nodes>> d(e.d.data());
   Eigen::Map<LocalVector<num_nodes>> p(e.p.data());
-  p.setZero();
   const Eigen::Vector3d stiffness = section_stiffness(section_);
   const GaussPoint<num_nodes> point = linear_gauss_point(reference_);
   if (e.k.empty()) {
-    add_gauss_point<num_nodes>(point, stiffness, reference_, d.data(), p, nullptr);
+    add_gauss_point<num_nodes, true>(point, stiffness, reference_, d.data(), p, nullptr);
   } else {
     Eigen::Map<LocalMatrix<num_nodes>> k(e.k.data());
-    k.setZero();
-    add_gauss_point<num_nodes>(point, stiffness, reference_, d.data(), p, &k);
+    add_gauss_point<num_nodes, true>(point, stiffness, reference_, d.data(), p, &k);
   }
 }
 
