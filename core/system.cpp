@@ -379,7 +379,7 @@ void System::add_element(std::size_t s, std::size_t e, ElementScratch& x, const 
     const int eq = eqs[a];
     if (eq < 0) continue;
     f[eq] -= xp[a];
-    magnitude[eq] += std::abs(xp[a]);
+    if (measure_magnitude_) magnitude[eq] += std::abs(xp[a]);
   }
   if (!coefficients) return;
   if (measure_roundoff_) add_stiffness_magnitude(s, e, x);
@@ -521,7 +521,8 @@ void System::evaluate(double t, const Vector& d, const Vector& v, Vector& force,
   set_time(t);
   if (force.size() != size()) force.resize(size());
   zero(force);
-  zero(force_magnitude_);
+  measure_magnitude_ = !roundoff_held_;
+  if (measure_magnitude_) zero(force_magnitude_);
   bool inertia_taken = false;
   measure_roundoff_ = coefficients != nullptr && !roundoff_held_;
   if (measure_roundoff_) zero(force_roundoff_);
@@ -552,7 +553,7 @@ void System::evaluate(double t, const Vector& d, const Vector& v, Vector& force,
   for (std::size_t c = 0; c < model_.forces.size(); ++c) add_force_provider(c, t, d, v, force, coefficients);
   add_prescribed_inertia(force);
   if (accelerations != nullptr && !inertia_taken) subtract_mass_times(*accelerations, force);
-  force_magnitude_norm_ = norm(force_magnitude_);
+  if (measure_magnitude_) force_magnitude_norm_ = norm(force_magnitude_);
   if (measure_roundoff_) force_roundoff_norm_ = norm(force_roundoff_);
 }
 
@@ -610,7 +611,7 @@ void System::add_force_provider(std::size_t c, double t, const Vector& d, const 
     const int eq = s.acts_eq[a];
     if (eq < 0) continue;
     force[eq] += s.f[a];
-    force_magnitude_[eq] += std::abs(s.f[a]);
+    if (measure_magnitude_) force_magnitude_[eq] += std::abs(s.f[a]);
   }
   if (!coefficients) return;
   if (band_solver_ != nullptr) {  // a controller's far entries (a tip sensed at the root) go to the border's slots
@@ -798,6 +799,7 @@ void System::evaluate_algorithmic(double t0, double t1, const Vector& d0, const 
   set_step_motions(t0, t1);
   force.setZero(size());
   force_magnitude_.setZero();
+  measure_magnitude_ = true;  // always measured here (add_force_provider adds to it)
   if (coefficients) {
     force_roundoff_.setZero();
     start_jacobian(0.0);

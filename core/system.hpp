@@ -47,7 +47,8 @@ class System {
   void evaluate(double t, const Vector& d, const Vector& v, Vector& force,
                 const MatrixCoefficients* coefficients = nullptr, const Vector* accelerations = nullptr);
   /// A round-off yardstick for force: the norm of the sums of |contributions| per equation
-  /// from the last evaluate(). A residual below ~1e-13 of it cannot be resolved further.
+  /// from the last evaluate() (held with force_roundoff(): from the last one before the hold).
+  /// A residual below ~1e-13 of it cannot be resolved further.
   double force_magnitude() const { return force_magnitude_norm_; }
   /// The round-off of the internal forces from the last evaluate() that assembled the tangent:
   /// the norm over the equations of ε Σ_b |∂p_a/∂d_b|·h_b, h_b the element's size for a
@@ -55,10 +56,11 @@ class System {
   /// makes (strains are measured from 1: ε·EA near rest, where Σ|p| is small, and growing like
   /// √n with the number of equations). Newton uses it to tell a residual it cannot reduce.
   double force_roundoff() const { return force_roundoff_norm_; }
-  /// While held, evaluate() keeps force_roundoff() as it is instead of measuring it again (the
-  /// sum over every element's tangent is a tenth of an evaluation): a Newton iteration measures
-  /// it at its predictor and holds it for the iterates of the step, whose tangents differ from
-  /// the predictor's by the step's increment (the yardstick is an order of magnitude).
+  /// While held, evaluate() keeps force_roundoff() and force_magnitude() as they are instead of
+  /// measuring them again (the sums over every element's tangent and forces are a tenth of an
+  /// evaluation and three passes over the equations): a Newton iteration measures them at its
+  /// predictor and holds them for the iterates of the step, whose forces and tangents differ
+  /// from the predictor's by the step's increment (the yardsticks are orders of magnitude).
   void hold_force_roundoff(bool hold) { roundoff_held_ = hold; }
 
   /// The Newton matrix of the last evaluate() with coefficients. When the System assembles
@@ -235,6 +237,7 @@ class System {
   std::ptrdiff_t band_stride_ = 0, band_diagonal_ = 0;
   bool roundoff_held_ = false;
   bool measure_roundoff_ = false;  // this evaluate() sums the yardstick (coefficients, not held)
+  bool measure_magnitude_ = true;  // this evaluate() sums force_magnitude_ (not held)
   bool band_assembled_ = false;
   bool band_factored_ = false;  // the band holds the last factorization's factors
   mutable SparseMatrix band_copy_;
