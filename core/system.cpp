@@ -484,6 +484,7 @@ void System::add_element_set(std::size_t s, const Vector& d, const Vector& v, Ve
   // (they differ from threads = 1, which adds in element order, in the last bits).
   const auto block_begin = assembler_.block_begin(s);
   const auto color_blocks = assembler_.color_blocks(s);
+  const auto& elements = model_.element_sets[s].elements;
   const int colors = static_cast<int>(color_blocks.size()) - 1;
   std::exception_ptr failure;
 #pragma omp parallel num_threads(threads_)
@@ -494,8 +495,11 @@ void System::add_element_set(std::size_t s, const Vector& d, const Vector& v, Ve
       try {
         for (int b = first_block; b < last_block; ++b) {
           if (start_columns) start_column_ranges(s, b);
-          for (int i = block_begin[b]; i < block_begin[b + 1]; ++i)
+          for (int i = block_begin[b]; i < block_begin[b + 1]; ++i) {
+            if (i + static_cast<int>(kPrefetchElements) < block_begin[b + 1])  // as on one thread
+              prefetch_object(elements[static_cast<std::size_t>(order[i + static_cast<int>(kPrefetchElements)])].get());
             add_element(s, static_cast<std::size_t>(order[i]), x, d, v, force, coefficients);
+          }
         }
       } catch (...) {
 #pragma omp critical(strand_assembly_failure)
