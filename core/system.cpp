@@ -42,6 +42,7 @@ System::System(Model& model, const std::string& solver, int threads)
       band_ = banded->band_values();
       band_stride_ = static_cast<std::ptrdiff_t>(banded->band_stride());
       band_diagonal_ = banded->band_diagonal();
+      prefetch_band_ = banded->band_streamed();
     }
   }
   if (band_solver_ != nullptr) {
@@ -247,6 +248,8 @@ void System::start_jacobian(double mass) {
   for (Eigen::Index i = 0; i < count; ++i) values[i] = mass * m[i];
 }
 
+constexpr int kPrefetchBandColumns = 48;
+
 // Each band column: zero, then mass·M's entries of column j; with band_inertia_ also
 // r −= M(:, j) a_j, as subtract_mass_times does it.
 void System::start_band_columns(int first, int last) {
@@ -256,6 +259,14 @@ void System::start_band_columns(int first, int last) {
   const double* value = mass_.valuePtr();
   for (int j = first; j < last; ++j) {
     double* column = band_ + static_cast<std::ptrdiff_t>(j) * band_stride_;
+    // A streamed band's column kPrefetchBandColumns on, for writing: without it the zeroing
+    // stores wait in the store buffer for their lines, and the element evaluation's stores
+    // behind them (at 10^6 elements: 110 -> 99 ns/DOF-it).
+    if (prefetch_band_ && j + kPrefetchBandColumns < size()) {
+      const double* ahead = column + kPrefetchBandColumns * band_stride_;
+      __builtin_prefetch(ahead, 1);
+      __builtin_prefetch(ahead + 8, 1);
+    }
     // A constant length compiles to plain 16-byte stores: the element scatter's loads that
     // follow are forwarded from them, where a memset call's wide stores stall them.
     if (band_stride_ == 16)

@@ -235,6 +235,7 @@ class System {
   BandedLuSolver* band_solver_ = nullptr;
   double* band_ = nullptr;
   std::ptrdiff_t band_stride_ = 0, band_diagonal_ = 0;
+  bool prefetch_band_ = false;  // BandedLuSolver::band_streamed(): start_band_columns prefetches
   bool roundoff_held_ = false;
   bool measure_roundoff_ = false;  // this evaluate() sums the yardstick (coefficients, not held)
   bool measure_magnitude_ = true;  // this evaluate() sums force_magnitude_ (not held)

@@ -242,6 +242,8 @@ void with_count(int count, F&& f) {
 
 }  // namespace
 
+bool BandedLuSolver::band_streamed() const { return lu_size_ * sizeof(double) > kCachedBandBytes; }
+
 bool BandedLuSolver::factor_band(double* y, const double* source) {
   if (band_.lower == 5 && band_.upper == 5) return factor_band_in(FixedBand<5, 5>{}, y, source);
   if (band_.lower == 2 && band_.upper == 2) return factor_band_in(FixedBand<2, 2>{}, y, source);
@@ -256,7 +258,7 @@ bool BandedLuSolver::factor_band_in(Band band, double* y, const double* source) 
   const std::size_t stride = static_cast<std::size_t>(n);
   int farthest_pivot = 0;
   int last_column = 0;  // the last column the row interchanges so far reach (ju in dgbtf2)
-  const bool stream = lu_size_ * sizeof(double) > kCachedBandBytes;
+  const bool stream = band_streamed();
   // Column j's elimination with `below` subdiagonal entries (kl but in the last kl columns).
   const auto eliminate = [&](int j, auto below) {
     if (k > 0 && border_index_[static_cast<std::size_t>(j)] >= 0) {  // a unit row and column: nothing to eliminate
@@ -478,7 +480,7 @@ void BandedLuSolver::back_substitute(double* y) const {
     for (int j = head - 1; j >= 0; --j) step(j, j);
   };
   with_count(u_upper_, [&](auto upper) {
-    if (lu_size_ * sizeof(double) > kCachedBandBytes)
+    if (band_streamed())
       sweep(upper, std::true_type{});
     else
       sweep(upper, std::false_type{});

@@ -76,6 +76,9 @@ class BandedLuSolver final : public LinearSolver {
   std::size_t band_stride() const { return ld_; }
   int band_diagonal() const { return kv_; }
   bool in_band(int i, int j) const { return i - j <= band_.lower && j - i <= band_.upper; }
+  /// True when the band is larger than a core's cache: streamed from memory, its passes
+  /// prefetch it (the hardware prefetcher stops at every 4 KiB page, 32 columns of a beam's band).
+  bool band_streamed() const;
   /// The slot of an analysed entry outside the band (a far entry), nullptr for any other.
   double* far_value(int i, int j);
   /// The far entries, in the analysed pattern's column order, and their values.
