@@ -248,8 +248,6 @@ void System::start_jacobian(double mass) {
   for (Eigen::Index i = 0; i < count; ++i) values[i] = mass * m[i];
 }
 
-constexpr int kPrefetchBandColumns = 48;
-
 // Each band column: zero, then mass·M's entries of column j; with band_inertia_ also
 // r −= M(:, j) a_j, as subtract_mass_times does it.
 void System::start_band_columns(int first, int last) {
@@ -259,11 +257,12 @@ void System::start_band_columns(int first, int last) {
   const double* value = mass_.valuePtr();
   for (int j = first; j < last; ++j) {
     double* column = band_ + static_cast<std::ptrdiff_t>(j) * band_stride_;
-    // A streamed band's column kPrefetchBandColumns on, for writing: without it the zeroing
-    // stores wait in the store buffer for their lines, and the element evaluation's stores
-    // behind them (at 10^6 elements: 110 -> 99 ns/DOF-it).
-    if (prefetch_band_ && j + kPrefetchBandColumns < size()) {
-      const double* ahead = column + kPrefetchBandColumns * band_stride_;
+    // A streamed band's column kPrefetchColumns on, for writing: without it the zeroing stores
+    // wait in the store buffer for their lines, and the element evaluation's stores behind
+    // them (at 10^6 elements: 101 -> 91 ns/DOF-it).
+    constexpr std::ptrdiff_t ahead_columns = BandedLuSolver::kPrefetchColumns;
+    if (prefetch_band_ && j + ahead_columns < size()) {
+      const double* ahead = column + ahead_columns * band_stride_;
       __builtin_prefetch(ahead, 1);
       __builtin_prefetch(ahead + 8, 1);
     }
@@ -275,11 +274,7 @@ void System::start_band_columns(int first, int last) {
       std::fill(column, column + band_stride_, 0.0);
     double* diagonal = column + band_diagonal_ - j;  // diagonal[i] = J(i, j)
     for (int k = start[j]; k < start[j + 1]; ++k) diagonal[row[k]] = mass * value[k];
-    if (band_inertia_ != nullptr) {  // subtract_mass_column, here where the column's entries are at hand
-      const double aj = (*band_inertia_)[j];
-      double* r = band_force_->data();
-      for (int k = start[j]; k < start[j + 1]; ++k) r[row[k]] -= value[k] * aj;
-    }
+    if (band_inertia_ != nullptr) subtract_mass_column(j, (*band_inertia_)[j], band_force_->data());
   }
 }
 

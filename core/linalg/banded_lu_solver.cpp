@@ -227,7 +227,6 @@ struct RuntimeBand {
 // behind the factorization and the back substitution, and they prefetch the column
 // kPrefetchColumns ahead themselves (at 10^6 elements: factorization −20 %, back substitution −15 %).
 constexpr std::size_t kCachedBandBytes = std::size_t{2} << 20;
-constexpr std::ptrdiff_t kPrefetchColumns = 48;
 
 // Calls f with a compile-time count when `count` is one of those the kernels unroll.
 template <class F>

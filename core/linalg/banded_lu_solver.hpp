@@ -79,6 +79,9 @@ class BandedLuSolver final : public LinearSolver {
   /// True when the band is larger than a core's cache: streamed from memory, its passes
   /// prefetch it (the hardware prefetcher stops at every 4 KiB page, 32 columns of a beam's band).
   bool band_streamed() const;
+  /// How many columns ahead the passes over a streamed band prefetch it (the band's
+  /// assembly, System::start_band_columns, included).
+  static constexpr std::ptrdiff_t kPrefetchColumns = 48;
   /// The slot of an analysed entry outside the band (a far entry), nullptr for any other.
   double* far_value(int i, int j);
   /// The far entries, in the analysed pattern's column order, and their values.
