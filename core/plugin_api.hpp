@@ -12,7 +12,7 @@
 #include "core/registry.hpp"
 
 /// Bumped whenever an interface a plugin implements or calls changes.
-#define STRAND_ABI_VERSION 7u  // 3: Integrator::save_state/restore_state; 4: System layout (threaded norms); 5: band assembly; 6: bordered band assembly, held round-off yardstick; 7: System layout (held force magnitude)
+#define STRAND_ABI_VERSION 8u  // 3: Integrator::save_state/restore_state; 4: System layout (threaded norms); 5: band assembly; 6: bordered band assembly, held round-off yardstick; 7: System layout (held force magnitude); 8: System layout (threaded blocks start their band columns lazily)
 
 #define STRAND_DETAIL_STR2(x) #x
 #define STRAND_DETAIL_STR(x) STRAND_DETAIL_STR2(x)

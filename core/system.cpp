@@ -25,11 +25,6 @@ constexpr std::size_t kParallelMinElements = 2048;
 System::System(Model& model, const std::string& solver, int threads)
     : model_(model), dofs_(model), assembler_(model, dofs_) {
   if (threads < 1) throw Error("System: threads must be at least 1 (got " + std::to_string(threads) + ")");
-#ifdef STRAND_HAVE_OPENMP
-  threads_ = threads;
-#else
-  threads_ = 1;  // built without OpenMP: the colored order is kept, on one thread
-#endif
   // The banded solver (asked for, or "auto" on a narrow band) is analysed here: without a
   // border, its band takes the Newton matrix as it is assembled (assembles_in_band()), and the
   // pattern then serves the mass matrix alone.
@@ -100,7 +95,6 @@ System::System(Model& model, const std::string& solver, int threads)
   }
   rotation_equation_.resize(size());
   for (int e = 0; e < size(); ++e) rotation_equation_[e] = dof_axis_[dofs_.dof(e)] == 2;
-  thread_scratch_.assign(static_cast<std::size_t>(threads_ - 1), element_scratch_);
   for (const auto& set : model_.element_sets) {
     std::vector<double> sizes(set.elements.size(), 0.0);
     const std::size_t per = static_cast<std::size_t>(set.nodes_per_element);
@@ -114,8 +108,7 @@ System::System(Model& model, const std::string& solver, int threads)
     local_rotation_.push_back(std::move(rotation));
   }
   assemble_mass();
-  threaded_band_ = band_solver_ != nullptr && assembles_in_parallel();
-  if (threaded_band_) plan_column_starts();
+  set_threads(threads);
   time_ = std::numeric_limits<double>::quiet_NaN();  // force the first set_time to evaluate
   set_time(0.0);
 }
@@ -200,6 +193,18 @@ void System::assemble_mass() {
   prescribed_mass_.setFromTriplets(coupling.begin(), coupling.end());
 }
 
+void System::set_threads(int threads) {
+  if (threads < 1) throw Error("System: threads must be at least 1 (got " + std::to_string(threads) + ")");
+#ifdef STRAND_HAVE_OPENMP
+  threads_ = threads;
+#else
+  threads_ = 1;  // built without OpenMP: the colored order is kept, on one thread
+#endif
+  thread_scratch_.assign(static_cast<std::size_t>(threads_ - 1), element_scratch_);
+  threaded_band_ = band_solver_ != nullptr && assembles_in_parallel();
+  if (threaded_band_ && column_ranges_.empty()) plan_column_starts();
+}
+
 // The mass matrix over every DOF, for energies and momenta only: built on first use, since on a
 // large model it costs as much memory as the Newton matrix.
 void System::build_full_mass() {
@@ -250,8 +255,9 @@ void System::start_jacobian(double mass) {
 
 // Each band column: zero, then mass·M's entries of column j; with band_inertia_ also
 // r −= M(:, j) a_j, as subtract_mass_times does it.
-void System::start_band_columns(int first, int last) {
+void System::start_band_columns(int first, int last, int prefetch_end) {
   const double mass = band_start_mass_;
+  if (prefetch_end < 0) prefetch_end = size();
   const int* start = mass_.outerIndexPtr();
   const int* row = mass_.innerIndexPtr();
   const double* value = mass_.valuePtr();
@@ -261,7 +267,7 @@ void System::start_band_columns(int first, int last) {
     // wait in the store buffer for their lines, and the element evaluation's stores behind
     // them (at 10^6 elements: 101 -> 91 ns/DOF-it).
     constexpr std::ptrdiff_t ahead_columns = BandedLuSolver::kPrefetchColumns;
-    if (prefetch_band_ && j + ahead_columns < size()) {
+    if (prefetch_band_ && j + ahead_columns < prefetch_end) {
       const double* ahead = column + ahead_columns * band_stride_;
       __builtin_prefetch(ahead, 1);
       __builtin_prefetch(ahead + 8, 1);
@@ -321,10 +327,24 @@ void System::plan_column_starts() {
     if (!started[static_cast<std::size_t>(eq)]) add(unreached_columns_, eq);
 }
 
-void System::start_column_ranges(std::size_t s, int block) {
+void System::begin_block_columns(std::size_t s, int block, ElementScratch& x) const {
   const auto& ranges = column_ranges_[s];
-  for (int r = range_begin_[s][static_cast<std::size_t>(block)]; r < range_begin_[s][static_cast<std::size_t>(block) + 1]; ++r)
-    start_band_columns(ranges[static_cast<std::size_t>(r)].first, ranges[static_cast<std::size_t>(r)].second);
+  x.range = ranges.data() + range_begin_[s][static_cast<std::size_t>(block)];
+  x.ranges_end = ranges.data() + range_begin_[s][static_cast<std::size_t>(block) + 1];
+  x.next = x.range != x.ranges_end ? x.range->first : 0;
+}
+
+void System::start_own_columns(ElementScratch& x, int top) {
+  while (x.range != x.ranges_end) {
+    const int last = std::min(x.range->second, top + 1);
+    if (x.next < last) {
+      // Prefetching stays within the block's range: beyond it lie other blocks' columns.
+      start_band_columns(x.next, last, x.range->second);
+      x.next = last;
+    }
+    if (x.next < x.range->second) return;  // the rest of this range lies above top
+    if (++x.range != x.ranges_end) x.next = x.range->first;
+  }
 }
 
 bool System::assembles_in_parallel() const {
@@ -388,6 +408,11 @@ void System::add_element(std::size_t s, std::size_t e, ElementScratch& x, const 
     if (measure_magnitude_) magnitude[eq] += std::abs(xp[a]);
   }
   if (!coefficients) return;
+  if (x.range != x.ranges_end) {  // band assembly on threads: this block's columns up to the element's
+    int top = eqs[0];
+    for (std::size_t a = 1; a < n; ++a) top = std::max(top, eqs[a]);
+    start_own_columns(x, top);
+  }
   if (measure_roundoff_) add_stiffness_magnitude(s, e, x);
   add_element_matrix(s, e, x.eq, x.k.data(), set.velocity_dependent ? x.c.data() : nullptr, coefficients->stiffness,
                      coefficients->damping);
@@ -472,15 +497,20 @@ void System::add_element_set(std::size_t s, const Vector& d, const Vector& v, Ve
   const bool start_columns = threaded_band_ && coefficients != nullptr;
   if (threads_ == 1 || order.size() < kParallelMinElements) {
     // Element order: one thread gives bitwise the results of the serial code before threads.
-    if (start_columns) start_column_ranges(s, 0);
+    ElementScratch& x = element_scratch_[s];
+    if (start_columns)
+      begin_block_columns(s, 0, x);
+    else
+      x.range = x.ranges_end = nullptr;
     const std::size_t count = model_.element_sets[s].elements.size();
     const auto& elements = model_.element_sets[s].elements;
     for (std::size_t e = 0; e < count; ++e) {
       // Each element is an object of its own on the heap, among the model's other allocations:
       // no prefetcher follows them, and a million of them miss the cache one by one.
       if (e + kPrefetchElements < count) prefetch_object(elements[e + kPrefetchElements].get());
-      add_element(s, e, element_scratch_[s], d, v, force, coefficients);
+      add_element(s, e, x, d, v, force, coefficients);
     }
+    if (start_columns) start_own_columns(x, size());
     return;
   }
 #ifdef STRAND_HAVE_OPENMP
@@ -500,12 +530,16 @@ void System::add_element_set(std::size_t s, const Vector& d, const Vector& v, Ve
     const auto guarded = [&](int first_block, int last_block) {  // blocks [first, last), in order
       try {
         for (int b = first_block; b < last_block; ++b) {
-          if (start_columns) start_column_ranges(s, b);
+          if (start_columns)
+            begin_block_columns(s, b, x);
+          else
+            x.range = x.ranges_end = nullptr;
           for (int i = block_begin[b]; i < block_begin[b + 1]; ++i) {
             if (i + static_cast<int>(kPrefetchElements) < block_begin[b + 1])  // as on one thread
               prefetch_object(elements[static_cast<std::size_t>(order[i + static_cast<int>(kPrefetchElements)])].get());
             add_element(s, static_cast<std::size_t>(order[i]), x, d, v, force, coefficients);
           }
+          if (start_columns) start_own_columns(x, size());  // none left, unless no element reached them
         }
       } catch (...) {
 #pragma omp critical(strand_assembly_failure)

@@ -31,6 +31,10 @@ class System {
   /// color order, Assembler::element_order: bitwise equal for every threads >= 2, equal to
   /// threads = 1 up to round-off).
   System(Model& model, const std::string& solver, int threads = 1);
+  /// Changes how many threads evaluate and assemble the elements (as the constructor's threads),
+  /// e.g. to compare thread counts on one System and so on the same memory.
+  void set_threads(int threads);
+  int threads() const { return threads_; }
 
   int size() const { return dofs_.equation_count(); }
   const Model& model() const { return model_; }
@@ -152,6 +156,11 @@ class System {
     std::vector<int> eq;        // the element's equations (-1: fixed), looked up once per element
     std::vector<double> d_end;  // d1 of an energy–momentum step
     std::vector<double> row_sums;  // add_stiffness_magnitude's
+    // Band assembly on threads: the block's own column ranges not yet started, [range, ranges_end),
+    // the first of them from column next (start_own_columns).
+    const std::pair<int, int>* range = nullptr;
+    const std::pair<int, int>* ranges_end = nullptr;
+    int next = 0;
   };
   struct ForceScratch {
     std::vector<int> acts_eq, senses_eq;
@@ -250,7 +259,7 @@ class System {
   double band_start_mass_ = 0.0;
   const Vector* band_inertia_ = nullptr;
   Vector* band_force_ = nullptr;
-  void start_band_columns(int first, int last);
+  void start_band_columns(int first, int last, int prefetch_end = -1);
   /// r −= M(:, j) a_j (column j of the compressed mass matrix).
   void subtract_mass_column(int j, double aj, double* r) const;
   /// factorize() or factorize_and_solve() with band assembly.
@@ -268,7 +277,12 @@ class System {
   std::vector<std::vector<std::pair<int, int>>> column_ranges_;
   std::vector<std::pair<int, int>> unreached_columns_;
   void plan_column_starts();
-  void start_column_ranges(std::size_t s, int block);
+  /// Sets x to start block b's own columns as its elements reach them (start_own_columns).
+  void begin_block_columns(std::size_t s, int block, ElementScratch& x) const;
+  /// Starts x's own columns up to `top` (all of them with top = size()): a thread starts its
+  /// block's columns as its elements first reach them, so the zeroing's memory traffic overlaps
+  /// the element evaluation, as on one thread.
+  void start_own_columns(ElementScratch& x, int top);
   /// The Newton band in compressed form: every band entry within the matrix, and the far entries.
   SparseMatrix band_to_compressed() const;
   /// True when every element's entries lie in the solver's band (M's too, so only controllers

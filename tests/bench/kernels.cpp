@@ -9,6 +9,8 @@
 // bytes / (measured triad bandwidth). Models, not measurements of the traffic.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -207,11 +209,38 @@ void BM_SystemEvaluateBand(benchmark::State& state) {
 }
 
 // The same on `run.threads` = range(1) threads (colored parallel assembly, sets of ≥ 2048
-// elements): the speed-up of element evaluation and assembly, 1 against 2 threads.
+// elements). One System a size for every thread count (System::set_threads): on this kind of
+// virtual machine the memory a process is given can change a large kernel's time by a third
+// from one process to the next, so thread counts are compared on the same memory.
 void BM_SystemEvaluateThreads(benchmark::State& state) {
-  Beam& beam = beam_of(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), "banded");
+  Beam& beam = beam_of(static_cast<int>(state.range(0)), 2, "banded");
+  beam.system.set_threads(static_cast<int>(state.range(1)));
   evaluate_kernel(state, beam, band_assembly_bytes(beam));
   state.counters["threads"] = static_cast<double>(state.range(1));
+}
+
+// The goal's speed-up of element evaluation and assembly, 1 against 2 threads: each iteration
+// evaluates once on one thread and once on two, on the same System, so both see the same
+// memory and the same spells of load. Counters: the mean ms of a call on each, and their ratio.
+void BM_SystemEvaluateSpeedup(benchmark::State& state) {
+  Beam& beam = beam_of(static_cast<int>(state.range(0)), 2, "banded");
+  double seconds[2] = {0.0, 0.0};
+  for (auto _ : state) {
+    for (int threads = 1; threads <= 2; ++threads) {
+      beam.system.set_threads(threads);
+      const auto start = std::chrono::steady_clock::now();
+      beam.system.evaluate(kDt, beam.d, beam.v, beam.force, &kNewmark);
+      benchmark::DoNotOptimize(beam.force.data());
+      benchmark::ClobberMemory();
+      seconds[threads - 1] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+  }
+  beam.system.set_threads(2);
+  const double calls = static_cast<double>(state.iterations());
+  state.counters["ms_1_thread"] = 1e3 * seconds[0] / calls;
+  state.counters["ms_2_threads"] = 1e3 * seconds[1] / calls;
+  state.counters["speedup"] = seconds[1] > 0.0 ? seconds[0] / seconds[1] : 0.0;
+  set_size_counters(state, beam, band_assembly_bytes(beam));
 }
 
 void BM_SystemForce(benchmark::State& state) {
@@ -359,6 +388,12 @@ void register_beam_kernels() {
           ->Unit(benchmark::kMillisecond)
           ->MinTime(2.0)  // a call at 10^6 takes 0.1-0.3 s: enough of them to see past the noise
           ->UseRealTime();
+  for (const int n : {100000, 1000000})
+    benchmark::RegisterBenchmark("BM_SystemEvaluateSpeedup", BM_SystemEvaluateSpeedup)
+        ->Arg(n)
+        ->Unit(benchmark::kMillisecond)
+        ->MinTime(4.0)  // pairs of calls: as many of each as BM_SystemEvaluateThreads makes
+        ->UseRealTime();
   for (const std::string name : {"klu", "banded"})
     for (const int n : kSizes)
       benchmark::RegisterBenchmark(("BM_FactorSolveControlled/" + name).c_str(), controlled_kernel, name)

@@ -320,12 +320,15 @@ namespace {
 // matrix to the bit, on one thread and on two (a set of 3000 elements is assembled in parallel),
 // and the same solution as the banded solver factoring the compressed matrix.
 TEST(BandAssembly, GivesTheCompressedMatrixsValuesAndSolutionToTheBit) {
-  Model model = random_chain(3000, 5u, 0);
-  std::mt19937 rng(2u);
-  std::uniform_real_distribution<double> u(-1, 1);
-  const MatrixCoefficients coef{0.7, 0.3, 1.9};
+  // 3000 elements: a band the cache holds; 8000: a band of 3 MiB, streamed (BandedLuSolver::
+  // band_streamed), which threads assemble block by block in a cached copy.
+  for (const int elements : {3000, 8000})
   for (int threads : {1, 2, 3}) {  // on threads, each block starts the band columns it reaches first
-    SCOPED_TRACE("threads = " + std::to_string(threads));
+    SCOPED_TRACE("elements = " + std::to_string(elements) + ", threads = " + std::to_string(threads));
+    Model model = random_chain(elements, 5u, 0);
+    std::mt19937 rng(2u);
+    std::uniform_real_distribution<double> u(-1, 1);
+    const MatrixCoefficients coef{0.7, 0.3, 1.9};
     System compressed(model, "klu", threads), band(model, "banded", threads);
     ASSERT_FALSE(compressed.assembles_in_band());
     ASSERT_TRUE(band.assembles_in_band());
@@ -356,6 +359,33 @@ TEST(BandAssembly, GivesTheCompressedMatrixsValuesAndSolutionToTheBit) {
     EXPECT_NO_THROW(band.solve(b, x_band));  // the factors stay for further solves
     EXPECT_TRUE(x_band == x_reference);
   }
+}
+
+// set_threads on a built System gives, to the bit, what a System built for that many threads
+// gives (band assembly of a streamed band, and the compressed matrix).
+TEST(BandAssembly, SetThreadsMatchesASystemBuiltForThatManyThreads) {
+  Model model = random_chain(8000, 6u, 0);
+  const MatrixCoefficients coef{0.7, 0.3, 1.9};
+  for (const std::string solver : {"banded", "klu"}) {
+    SCOPED_TRACE(solver);
+    System changed(model, solver, 2);
+    const int n = changed.size();
+    const Vector d = Vector::LinSpaced(n, -0.3, 0.4), v = Vector::LinSpaced(n, 0.2, -0.1);
+    for (int threads : {1, 3, 2, 1}) {
+      SCOPED_TRACE("threads = " + std::to_string(threads));
+      System built(model, solver, threads);
+      changed.set_threads(threads);
+      EXPECT_EQ(changed.threads(), threads);
+      Vector force_changed, force_built;
+      changed.evaluate(0.0, d, v, force_changed, &coef);
+      built.evaluate(0.0, d, v, force_built, &coef);
+      EXPECT_TRUE(force_changed == force_built);
+      const SparseMatrix difference = changed.jacobian() - built.jacobian();
+      EXPECT_EQ(difference.cwiseAbs().sum(), 0.0);
+    }
+  }
+  System system(model, "banded", 1);
+  EXPECT_THROW(system.set_threads(0), Error);
 }
 
 // A chain whose root rotation (equation 2) a controller drives from the tip's motion, as the
