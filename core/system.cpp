@@ -292,8 +292,10 @@ void System::subtract_mass_column(int j, double aj, double* r) const {
 
 void System::plan_column_starts() {
   std::vector<char> started(static_cast<std::size_t>(size()), 0);
-  const auto add = [&](std::vector<std::pair<int, int>>& ranges, int column) {
-    if (!ranges.empty() && ranges.back().second == column)
+  // Extends the last range only when it is the block's own: a range the block before ends
+  // with may lie in the same color, on another thread.
+  const auto add = [](std::vector<std::pair<int, int>>& ranges, std::size_t block_ranges, int column) {
+    if (ranges.size() > block_ranges && ranges.back().second == column)
       ++ranges.back().second;
     else
       ranges.emplace_back(column, column + 1);
@@ -313,18 +315,19 @@ void System::plan_column_starts() {
     for (int b = 0; b < blocks; ++b) {
       const int first = parallel ? block_begin[b] : 0;
       const int last = parallel ? block_begin[b + 1] : static_cast<int>(order.size());
+      const std::size_t block_ranges = ranges.size();
       for (int i = first; i < last; ++i)
         for (DofId dof : set.element_dofs(static_cast<std::size_t>(parallel ? order[i] : i))) {
           const int eq = dofs_.equation(dof);
           if (eq < 0 || started[static_cast<std::size_t>(eq)]) continue;
           started[static_cast<std::size_t>(eq)] = 1;
-          add(ranges, eq);
+          add(ranges, block_ranges, eq);
         }
       range_begin_[s].push_back(static_cast<int>(ranges.size()));
     }
   }
   for (int eq = 0; eq < size(); ++eq)
-    if (!started[static_cast<std::size_t>(eq)]) add(unreached_columns_, eq);
+    if (!started[static_cast<std::size_t>(eq)]) add(unreached_columns_, 0, eq);
 }
 
 void System::begin_block_columns(std::size_t s, int block, ElementScratch& x) const {

@@ -6,6 +6,7 @@
 #include <random>
 #include <string>
 
+#include "core/assembler.hpp"
 #include "core/error.hpp"
 #include "core/linalg/banded_lu_solver.hpp"
 #include "core/system.hpp"
@@ -226,6 +227,33 @@ Model random_chain(int count, unsigned seed, int far_links, bool interleaved = f
   return model;
 }
 
+// `pieces` separate chains of `each` random linear elements, numbered one after the other:
+// with each = Assembler::kBlockElements every block is a chain of its own, shares no node with
+// any other, and all blocks take one color, so the threads assemble neighbouring columns.
+Model separate_chains(int pieces, int each, unsigned seed) {
+  std::mt19937 rng(seed);
+  Model model;
+  ElementSet set;
+  set.name = "pieces";
+  set.nodes_per_element = 2;
+  set.node_dofs = {"ux", "uy", "rz"};
+  set.dofs_per_element = 6;
+  set.velocity_dependent = true;
+  for (int p = 0; p < pieces; ++p) {
+    const int first = static_cast<int>(model.nodes.size());
+    for (int i = 0; i <= each; ++i) model.add_node("p" + std::to_string(p) + "n" + std::to_string(i), {double(i), double(p)});
+    for (int e = 0; e < each; ++e) {
+      for (int n : {first + e, first + e + 1}) {
+        set.nodes.push_back(n);
+        for (const auto& name : set.node_dofs) set.dofs.push_back(model.dof(n, name));
+      }
+      set.elements.emplace_back(std::make_unique<RandomLinearElement>(6, rng), nullptr);
+    }
+  }
+  model.element_sets.push_back(std::move(set));
+  return model;
+}
+
 TEST(Assembly, ColorsShareNoEquationAndCoverEveryElementOnce) {
   struct Case {
     int far_links;
@@ -358,6 +386,30 @@ TEST(BandAssembly, GivesTheCompressedMatrixsValuesAndSolutionToTheBit) {
     EXPECT_TRUE(x_fused == x_reference);
     EXPECT_NO_THROW(band.solve(b, x_band));  // the factors stay for further solves
     EXPECT_TRUE(x_band == x_reference);
+  }
+}
+
+// Blocks of one color whose columns adjoin (separate chains, one a block): each thread starts
+// only its own blocks' columns, and the band matches the compressed matrix to the bit.
+TEST(BandAssembly, AdjoiningBlocksOfOneColorStartOnlyTheirOwnColumns) {
+  for (const int pieces : {20, 64}) {  // 20: a band the cache holds; 64: a streamed one
+    Model model = separate_chains(pieces, Assembler::kBlockElements, 7u);
+    const MatrixCoefficients coef{0.7, 0.3, 1.9};
+    for (int threads : {2, 3}) {
+      SCOPED_TRACE("pieces = " + std::to_string(pieces) + ", threads = " + std::to_string(threads));
+      System compressed(model, "klu", threads), band(model, "banded", threads);
+      ASSERT_TRUE(band.assembles_in_band());
+      const int n = band.size();
+      const Vector d = Vector::LinSpaced(n, -0.5, 0.5), v = Vector::LinSpaced(n, 0.3, -0.2);
+      Vector force_compressed, force_band;
+      for (int repeat = 0; repeat < 3; ++repeat) {  // the threads' interleaving differs from call to call
+        compressed.evaluate(0.0, d, v, force_compressed, &coef);
+        band.evaluate(0.0, d, v, force_band, &coef);
+        EXPECT_TRUE(force_band == force_compressed);
+        const SparseMatrix difference = band.jacobian() - compressed.jacobian();
+        EXPECT_EQ(difference.cwiseAbs().sum(), 0.0);
+      }
+    }
   }
 }
 
