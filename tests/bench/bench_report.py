@@ -268,12 +268,29 @@ class Report:
 
     def thread_goal(self):
         """The goal: element evaluation and assembly (System::evaluate) at 10^6 on 1 and 2
-        threads, from the kernel BM_SystemEvaluateThreads."""
+        threads, from the kernel BM_SystemEvaluateSpeedup (1 and 2 threads in turn on one
+        System), else from the BM_SystemEvaluateThreads pair."""
         label = "speed-up of element evaluation and assembly from 1 to 2 threads at N = 10^6"
-        def kernel(threads):  # the name carries the kernel's options (min_time, real_time)
-            prefix = f"BM_SystemEvaluateThreads/1000000/{threads}/"
+        def kernel(prefix):  # the name carries the kernel's options (min_time, real_time)
             return next((b for name, b in self.bench.items() if name.startswith(prefix)), None)
-        one, two = kernel(1), kernel(2)
+        paired = [b for b in self.kernels.get("benchmarks", [])
+                  if b.get("run_type", "iteration") == "iteration" and b["name"].startswith("BM_SystemEvaluateSpeedup/1000000/")
+                  and "speedup" in b]
+        if paired:
+            def median(key):
+                values = sorted(b[key] for b in paired)
+                n = len(values)
+                return values[n // 2] if n % 2 else 0.5 * (values[n // 2 - 1] + values[n // 2])
+            def spread(key):
+                return f"{fmt(min(b[key] for b in paired))}–{fmt(max(b[key] for b in paired))}"
+            s = median("speedup")
+            return [label, f"≥ {fmt(GOAL_THREAD_SPEEDUP)}",
+                    f"{fmt(s)}× (median of {len(paired)} runs, {spread('speedup')}; {fmt(median('ms_1_thread'))} → "
+                    f"{fmt(median('ms_2_threads'))} ms, 1 and 2 threads in turn on one System); the machine's own "
+                    f"2-thread speed-up on pure arithmetic in the same runs: {fmt(median('arithmetic_speedup'))}× "
+                    f"({spread('arithmetic_speedup')})",
+                    met(s >= GOAL_THREAD_SPEEDUP)]
+        one, two = kernel("BM_SystemEvaluateThreads/1000000/1/"), kernel("BM_SystemEvaluateThreads/1000000/2/")
         if one and two:
             s = one["real_time"] / two["real_time"]
             return [label, f"≥ {fmt(GOAL_THREAD_SPEEDUP)}",

@@ -18,6 +18,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <tuple>
 #include <vector>
 
@@ -35,11 +36,13 @@ using strand::Scenario;
 using strand::System;
 using strand::Vector;
 
-// The built-in plugins of this build, loaded as `strand` loads them.
+// The built-in plugins of this build, loaded as `strand` loads them; from
+// STRAND_BENCH_PLUGIN_DIR when set (a copy of a build, compared with another, takes its own).
 strand::Registry& registry() {
   static strand::Registry r = [] {
     strand::Registry loaded;
-    strand::load_plugin_directory(loaded, STRAND_PLUGIN_DIR);
+    const char* directory = std::getenv("STRAND_BENCH_PLUGIN_DIR");
+    strand::load_plugin_directory(loaded, directory != nullptr ? directory : STRAND_PLUGIN_DIR);
     if (!loaded.load_problems.empty()) throw strand::Error("plugins failed to load: " + loaded.load_problems.front());
     return loaded;
   }();
@@ -219,12 +222,38 @@ void BM_SystemEvaluateThreads(benchmark::State& state) {
   state.counters["threads"] = static_cast<double>(state.range(1));
 }
 
+// Pure arithmetic, no memory traffic: `threads` threads each doing the same fixed work, for
+// the wall seconds it takes. 2 · t(1) / t(2) is the speed-up two threads can have on this
+// machine at that moment: on a shared virtual machine both virtual CPUs are not always given a
+// core of their own (a second thread then slows the first), and that changes within seconds
+// (measured here: 1.1 to 1.9 from one second to the next).
+double arithmetic_seconds(int threads) {
+  constexpr long kSteps = 20'000'000;  // some 75 ms a thread: as long as a 2-thread evaluation at 10^6
+  std::vector<double> sums(static_cast<std::size_t>(threads), 0.0);
+  const auto work = [&sums](int t) {
+    double x = 0.1 * t, sum = 0.0;
+    for (long i = 0; i < kSteps; ++i) {
+      x = x * 1.0000001 + 1e-9;
+      sum += std::sin(x);
+    }
+    sums[static_cast<std::size_t>(t)] = sum;
+  };
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::thread> others;
+  for (int t = 1; t < threads; ++t) others.emplace_back(work, t);
+  work(0);
+  for (auto& other : others) other.join();
+  benchmark::DoNotOptimize(sums.data());
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 // The goal's speed-up of element evaluation and assembly, 1 against 2 threads: each iteration
 // evaluates once on one thread and once on two, on the same System, so both see the same
-// memory and the same spells of load. Counters: the mean ms of a call on each, and their ratio.
+// memory and the same spells of load, and times the arithmetic reference on 1 and 2 threads
+// next to them. Counters: the mean ms of a call on each, their ratio, and the reference's.
 void BM_SystemEvaluateSpeedup(benchmark::State& state) {
   Beam& beam = beam_of(static_cast<int>(state.range(0)), 2, "banded");
-  double seconds[2] = {0.0, 0.0};
+  double seconds[2] = {0.0, 0.0}, arithmetic[2] = {0.0, 0.0};
   for (auto _ : state) {
     for (int threads = 1; threads <= 2; ++threads) {
       beam.system.set_threads(threads);
@@ -233,6 +262,7 @@ void BM_SystemEvaluateSpeedup(benchmark::State& state) {
       benchmark::DoNotOptimize(beam.force.data());
       benchmark::ClobberMemory();
       seconds[threads - 1] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      arithmetic[threads - 1] += arithmetic_seconds(threads);
     }
   }
   beam.system.set_threads(2);
@@ -240,6 +270,7 @@ void BM_SystemEvaluateSpeedup(benchmark::State& state) {
   state.counters["ms_1_thread"] = 1e3 * seconds[0] / calls;
   state.counters["ms_2_threads"] = 1e3 * seconds[1] / calls;
   state.counters["speedup"] = seconds[1] > 0.0 ? seconds[0] / seconds[1] : 0.0;
+  state.counters["arithmetic_speedup"] = arithmetic[1] > 0.0 ? 2.0 * arithmetic[0] / arithmetic[1] : 0.0;
   set_size_counters(state, beam, band_assembly_bytes(beam));
 }
 
@@ -392,7 +423,8 @@ void register_beam_kernels() {
     benchmark::RegisterBenchmark("BM_SystemEvaluateSpeedup", BM_SystemEvaluateSpeedup)
         ->Arg(n)
         ->Unit(benchmark::kMillisecond)
-        ->MinTime(4.0)  // pairs of calls: as many of each as BM_SystemEvaluateThreads makes
+        ->MinTime(4.0)    // pairs of calls: as many of each as BM_SystemEvaluateThreads makes
+        ->Repetitions(5)  // spells of load on a shared machine last seconds: the median of 5
         ->UseRealTime();
   for (const std::string name : {"klu", "banded"})
     for (const int n : kSizes)
