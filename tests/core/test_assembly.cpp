@@ -195,6 +195,26 @@ TEST(Assembly, EqualsDenseReferenceOnRandomMeshesInTheBandedSolversStorage) {
 namespace strand {
 namespace {
 
+// An empty set of 2-node elements with 3 DOFs a node.
+ElementSet plane_element_set(const std::string& name) {
+  ElementSet set;
+  set.name = name;
+  set.nodes_per_element = 2;
+  set.node_dofs = {"ux", "uy", "rz"};
+  set.dofs_per_element = 6;
+  set.velocity_dependent = true;
+  return set;
+}
+
+// Adds a random linear element on nodes a and b to the set.
+void add_random_element(Model& model, ElementSet& set, int a, int b, std::mt19937& rng) {
+  for (int n : {a, b}) {
+    set.nodes.push_back(n);
+    for (const auto& name : set.node_dofs) set.dofs.push_back(model.dof(n, name));
+  }
+  set.elements.emplace_back(std::make_unique<RandomLinearElement>(6, rng), nullptr);
+}
+
 // A chain of `count` random linear elements (3 DOFs per node, nodes i and i+1), plus random
 // elements that join node 0 to far-apart nodes, so the coloring meets a node shared by many
 // elements: after the chain in the numbering, or interleaved with it (one every count/far_links
@@ -203,12 +223,7 @@ Model random_chain(int count, unsigned seed, int far_links, bool interleaved = f
   std::mt19937 rng(seed);
   Model model;
   for (int i = 0; i <= count; ++i) model.add_node("n" + std::to_string(i), {double(i), 0.0});
-  ElementSet set;
-  set.name = "chain";
-  set.nodes_per_element = 2;
-  set.node_dofs = {"ux", "uy", "rz"};
-  set.dofs_per_element = 6;
-  set.velocity_dependent = true;
+  ElementSet set = plane_element_set("chain");
   std::uniform_int_distribution<int> node(0, count);
   const int every = far_links > 0 ? count / far_links : 0;
   int chain = 0, far = 0;
@@ -217,11 +232,7 @@ Model random_chain(int count, unsigned seed, int far_links, bool interleaved = f
     const int a = far_link ? 0 : chain;  // the far links all start at node 0: > 64 share it
     const int b = far_link ? std::max(2, node(rng)) : chain + 1;
     (far_link ? far : chain)++;
-    for (int n : {a, b}) {
-      set.nodes.push_back(n);
-      for (const auto& name : set.node_dofs) set.dofs.push_back(model.dof(n, name));
-    }
-    set.elements.emplace_back(std::make_unique<RandomLinearElement>(6, rng), nullptr);
+    add_random_element(model, set, a, b, rng);
   }
   model.element_sets.push_back(std::move(set));
   return model;
@@ -233,22 +244,11 @@ Model random_chain(int count, unsigned seed, int far_links, bool interleaved = f
 Model separate_chains(int pieces, int each, unsigned seed) {
   std::mt19937 rng(seed);
   Model model;
-  ElementSet set;
-  set.name = "pieces";
-  set.nodes_per_element = 2;
-  set.node_dofs = {"ux", "uy", "rz"};
-  set.dofs_per_element = 6;
-  set.velocity_dependent = true;
+  ElementSet set = plane_element_set("pieces");
   for (int p = 0; p < pieces; ++p) {
     const int first = static_cast<int>(model.nodes.size());
     for (int i = 0; i <= each; ++i) model.add_node("p" + std::to_string(p) + "n" + std::to_string(i), {double(i), double(p)});
-    for (int e = 0; e < each; ++e) {
-      for (int n : {first + e, first + e + 1}) {
-        set.nodes.push_back(n);
-        for (const auto& name : set.node_dofs) set.dofs.push_back(model.dof(n, name));
-      }
-      set.elements.emplace_back(std::make_unique<RandomLinearElement>(6, rng), nullptr);
-    }
+    for (int e = 0; e < each; ++e) add_random_element(model, set, first + e, first + e + 1, rng);
   }
   model.element_sets.push_back(std::move(set));
   return model;
