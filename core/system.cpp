@@ -330,7 +330,11 @@ void System::plan_column_starts() {
     if (!started[static_cast<std::size_t>(eq)]) add(unreached_columns_, 0, eq);
 }
 
-void System::begin_block_columns(std::size_t s, int block, ElementScratch& x) const {
+void System::begin_block_columns(std::size_t s, int block, bool start, ElementScratch& x) const {
+  if (!start) {  // also clears what a block an exception left unfinished would start
+    x.range = x.ranges_end = nullptr;
+    return;
+  }
   const auto& ranges = column_ranges_[s];
   x.range = ranges.data() + range_begin_[s][static_cast<std::size_t>(block)];
   x.ranges_end = ranges.data() + range_begin_[s][static_cast<std::size_t>(block) + 1];
@@ -482,8 +486,8 @@ void System::add_element_matrix(std::size_t s, std::size_t e, std::span<const in
 
 namespace {
 
-// How many elements ahead the serial assembly prefetches an element's object, and how many of
-// its first cache lines (a plane beam's object: some 170 bytes).
+// How many elements ahead the assembly (serial, and each threaded block) prefetches an
+// element's object, and how many of its first cache lines (a plane beam's object: some 170 bytes).
 constexpr std::size_t kPrefetchElements = 8;
 constexpr int kPrefetchObjectLines = 3;
 
@@ -501,10 +505,7 @@ void System::add_element_set(std::size_t s, const Vector& d, const Vector& v, Ve
   if (threads_ == 1 || order.size() < kParallelMinElements) {
     // Element order: one thread gives bitwise the results of the serial code before threads.
     ElementScratch& x = element_scratch_[s];
-    if (start_columns)
-      begin_block_columns(s, 0, x);
-    else
-      x.range = x.ranges_end = nullptr;
+    begin_block_columns(s, 0, start_columns, x);
     const std::size_t count = model_.element_sets[s].elements.size();
     const auto& elements = model_.element_sets[s].elements;
     for (std::size_t e = 0; e < count; ++e) {
@@ -533,10 +534,7 @@ void System::add_element_set(std::size_t s, const Vector& d, const Vector& v, Ve
     const auto guarded = [&](int first_block, int last_block) {  // blocks [first, last), in order
       try {
         for (int b = first_block; b < last_block; ++b) {
-          if (start_columns)
-            begin_block_columns(s, b, x);
-          else
-            x.range = x.ranges_end = nullptr;
+          begin_block_columns(s, b, start_columns, x);
           for (int i = block_begin[b]; i < block_begin[b + 1]; ++i) {
             if (i + static_cast<int>(kPrefetchElements) < block_begin[b + 1])  // as on one thread
               prefetch_object(elements[static_cast<std::size_t>(order[i + static_cast<int>(kPrefetchElements)])].get());

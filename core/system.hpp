@@ -277,8 +277,9 @@ class System {
   std::vector<std::vector<std::pair<int, int>>> column_ranges_;
   std::vector<std::pair<int, int>> unreached_columns_;
   void plan_column_starts();
-  /// Sets x to start block b's own columns as its elements reach them (start_own_columns).
-  void begin_block_columns(std::size_t s, int block, ElementScratch& x) const;
+  /// Sets x to start block b's own columns as its elements reach them (start_own_columns), or,
+  /// without `start`, none.
+  void begin_block_columns(std::size_t s, int block, bool start, ElementScratch& x) const;
   /// Starts x's own columns up to `top` (all of them with top = size()): a thread starts its
   /// block's columns as its elements first reach them, so the zeroing's memory traffic overlaps
   /// the element evaluation, as on one thread.

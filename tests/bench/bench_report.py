@@ -278,9 +278,7 @@ class Report:
                   and "speedup" in b]
         if paired:
             def median(key):
-                values = sorted(b[key] for b in paired)
-                n = len(values)
-                return values[n // 2] if n % 2 else 0.5 * (values[n // 2 - 1] + values[n // 2])
+                return statistics.median(b[key] for b in paired)
             def spread(key):
                 return f"{fmt(min(b[key] for b in paired))}–{fmt(max(b[key] for b in paired))}"
             s = median("speedup")

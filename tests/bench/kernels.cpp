@@ -10,7 +10,6 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
-
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -185,12 +184,15 @@ void BM_ElementsAll(benchmark::State& state) {
 // Bytes with the matrix: the Newton matrix's values written and the mass matrix's read once
 // (16 per nonzero), d and v read and the force written (24 per DOF). Force only: 24 per DOF.
 
+// One System::evaluate with the Newton matrix, as Newmark's iteration makes it.
+void evaluate_newton(Beam& beam) {
+  beam.system.evaluate(kDt, beam.d, beam.v, beam.force, &kNewmark);
+  benchmark::DoNotOptimize(beam.force.data());
+  benchmark::ClobberMemory();
+}
+
 void evaluate_kernel(benchmark::State& state, Beam& beam, double bytes) {
-  for (auto _ : state) {
-    beam.system.evaluate(kDt, beam.d, beam.v, beam.force, &kNewmark);
-    benchmark::DoNotOptimize(beam.force.data());
-    benchmark::ClobberMemory();
-  }
+  for (auto _ : state) evaluate_newton(beam);
   set_size_counters(state, beam, bytes);
 }
 
@@ -258,9 +260,7 @@ void BM_SystemEvaluateSpeedup(benchmark::State& state) {
     for (int threads = 1; threads <= 2; ++threads) {
       beam.system.set_threads(threads);
       const auto start = std::chrono::steady_clock::now();
-      beam.system.evaluate(kDt, beam.d, beam.v, beam.force, &kNewmark);
-      benchmark::DoNotOptimize(beam.force.data());
-      benchmark::ClobberMemory();
+      evaluate_newton(beam);
       seconds[threads - 1] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       arithmetic[threads - 1] += arithmetic_seconds(threads);
     }
