@@ -1,39 +1,14 @@
 add_library(strand_core SHARED
-  error.cpp
-  source_location.cpp
-  params.cpp
-  scenario_document.cpp
-  registry.cpp
-  plugin_loader.cpp
-  model.cpp
-  assembler.cpp
-  system.cpp
-  scenario.cpp
-  run_driver.cpp
-  output.cpp
-  run_job.cpp
-  checks.cpp
-  checkpoint.cpp
-  interrupt.cpp
-  modal_analysis.cpp
-  stability.cpp
-  sweep.cpp
-  linalg/linear_solver.cpp
-  linalg/klu_solver.cpp
-  linalg/banded_lu_solver.cpp
-  linalg/umfpack_solver.cpp
-  linalg/cholmod_solver.cpp
-  linalg/eigen_sparselu_solver.cpp
-  linalg/dense_lu_solver.cpp
-  element_results.cpp
-  conserving_element.cpp
-  geometry_sets.cpp
-  frame_output.cpp
-  vtk_output.cpp
-  geometry_output.cpp
-  progress.cpp
-  geometry/polyline_mesh.cpp
-  geometry/tube.cpp
+  api/conserving_element.cpp api/element_results.cpp api/error.cpp api/params.cpp api/source_location.cpp
+  plugin/plugin_loader.cpp plugin/registry.cpp
+  model/model.cpp
+  linalg/banded_lu_solver.cpp linalg/cholmod_solver.cpp linalg/dense_lu_solver.cpp linalg/eigen_sparselu_solver.cpp linalg/klu_solver.cpp linalg/linear_solver.cpp linalg/umfpack_solver.cpp
+  assembly/assembler.cpp assembly/band_assembly.cpp assembly/system.cpp
+  scenario/checks.cpp scenario/output_settings.cpp scenario/geometry_sets.cpp scenario/scenario.cpp scenario/scenario_document.cpp
+  output/double_bits.cpp output/frame_output.cpp output/geometry_output.cpp output/result_files.cpp output/vtk_output.cpp
+  run/checkpoint.cpp run/interrupt.cpp run/progress.cpp run/run_driver.cpp run/run_job.cpp
+  analysis/modal_analysis.cpp analysis/stability.cpp analysis/sweep.cpp
+  geometry/polyline_mesh.cpp geometry/tube.cpp
 )
 # assimp stays inside strand_geometry_io (reading centerlines, writing meshes).
 add_subdirectory(geometry)

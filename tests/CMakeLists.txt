@@ -16,3 +16,8 @@ add_subdirectory(input_errors)
 add_subdirectory(fuzz)
 add_subdirectory(sdk)
 add_subdirectory(bench)
+
+# core's folders include one another in one direction only (docs/architecture.md).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME architecture.core_layers
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py ${PROJECT_SOURCE_DIR})

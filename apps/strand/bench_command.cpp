@@ -14,12 +14,12 @@
 #include <thread>
 
 #include "apps/strand/commands.hpp"
-#include "core/error.hpp"
-#include "core/plugin_loader.hpp"
-#include "core/run_driver.hpp"
-#include "core/run_job.hpp"
-#include "core/scenario.hpp"
-#include "core/system.hpp"
+#include "core/api/error.hpp"
+#include "core/plugin/plugin_loader.hpp"
+#include "core/run/run_driver.hpp"
+#include "core/run/run_job.hpp"
+#include "core/scenario/scenario.hpp"
+#include "core/assembly/system.hpp"
 
 namespace strand::cli {
 

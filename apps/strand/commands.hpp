@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "core/registry.hpp"
-#include "core/scenario.hpp"
+#include "core/plugin/registry.hpp"
+#include "core/scenario/scenario.hpp"
 
 namespace strand::cli {
 

@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "apps/strand/commands.hpp"
-#include "core/error.hpp"
+#include "core/api/error.hpp"
 
 int main(int argc, char** argv) {
   using namespace strand::cli;

@@ -8,11 +8,11 @@
 #include <sstream>
 
 #include "apps/strand/commands.hpp"
-#include "core/error.hpp"
-#include "core/modal_analysis.hpp"
-#include "core/plugin_loader.hpp"
-#include "core/scenario.hpp"
-#include "core/system.hpp"
+#include "core/api/error.hpp"
+#include "core/analysis/modal_analysis.hpp"
+#include "core/plugin/plugin_loader.hpp"
+#include "core/scenario/scenario.hpp"
+#include "core/assembly/system.hpp"
 
 namespace strand::cli {
 

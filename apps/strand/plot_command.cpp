@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "apps/strand/commands.hpp"
-#include "core/error.hpp"
+#include "core/api/error.hpp"
 
 namespace strand::cli {
 

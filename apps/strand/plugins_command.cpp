@@ -3,8 +3,8 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/strand/commands.hpp"
-#include "core/plugin_loader.hpp"
-#include "core/registry.hpp"
+#include "core/plugin/plugin_loader.hpp"
+#include "core/plugin/registry.hpp"
 
 namespace strand::cli {
 

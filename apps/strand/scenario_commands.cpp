@@ -5,12 +5,12 @@
 #include <memory>
 
 #include "apps/strand/commands.hpp"
-#include "core/interrupt.hpp"
-#include "core/plugin_loader.hpp"
-#include "core/progress.hpp"
-#include "core/run_job.hpp"
-#include "core/scenario.hpp"
-#include "core/system.hpp"
+#include "core/run/interrupt.hpp"
+#include "core/plugin/plugin_loader.hpp"
+#include "core/run/progress.hpp"
+#include "core/run/run_job.hpp"
+#include "core/scenario/scenario.hpp"
+#include "core/assembly/system.hpp"
 
 namespace strand::cli {
 

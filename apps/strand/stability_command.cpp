@@ -8,11 +8,11 @@
 #include <sstream>
 
 #include "apps/strand/commands.hpp"
-#include "core/error.hpp"
-#include "core/plugin_loader.hpp"
-#include "core/scenario.hpp"
-#include "core/stability.hpp"
-#include "core/system.hpp"
+#include "core/api/error.hpp"
+#include "core/plugin/plugin_loader.hpp"
+#include "core/scenario/scenario.hpp"
+#include "core/analysis/stability.hpp"
+#include "core/assembly/system.hpp"
 
 namespace strand::cli {
 

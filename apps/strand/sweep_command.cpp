@@ -14,10 +14,10 @@
 
 #include "apps/strand/commands.hpp"
 #include "apps/strand/sweep_output.hpp"
-#include "core/error.hpp"
-#include "core/interrupt.hpp"
-#include "core/output.hpp"
-#include "core/plugin_loader.hpp"
+#include "core/api/error.hpp"
+#include "core/run/interrupt.hpp"
+#include "core/output/result_files.hpp"
+#include "core/plugin/plugin_loader.hpp"
 
 namespace strand::cli {
 

@@ -18,8 +18,8 @@
 
 #include "apps/strand/commands.hpp"
 #include "apps/strand/sweep_output.hpp"
-#include "core/error.hpp"
-#include "core/interrupt.hpp"
+#include "core/api/error.hpp"
+#include "core/run/interrupt.hpp"
 
 namespace strand::cli {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/sweep.hpp"
+#include "core/analysis/sweep.hpp"
 
 namespace strand::cli {
 

@@ -1,8 +1,8 @@
 #pragma once
 // The constraint types: DOFs held at zero, or moved along a prescribed history. Both are
 // eliminated from the equations by the DofMap.
-#include "core/build_context.hpp"
-#include "core/params.hpp"
+#include "core/api/build_context.hpp"
+#include "core/api/params.hpp"
 
 namespace strand::constraints {
 

@@ -1,6 +1,6 @@
 // Registers the constraint types `fixed` and `prescribed`.
 #include "controllers/constraints/constraints.hpp"
-#include "core/plugin_api.hpp"
+#include "core/plugin/plugin_api.hpp"
 
 namespace strand::constraints {
 

@@ -3,8 +3,8 @@
 // ux/uy, a moment on rz. It senses nothing, so its tangents are zero.
 #include <memory>
 
-#include "core/controller.hpp"
-#include "core/time_function.hpp"
+#include "core/api/controller.hpp"
+#include "core/api/time_function.hpp"
 
 namespace strand::loads {
 

@@ -1,7 +1,7 @@
 // Registers the `nodal_force` load and the load-history functions.
 #include "controllers/loads/nodal_force.hpp"
 #include "controllers/loads/time_functions.hpp"
-#include "core/plugin_api.hpp"
+#include "core/plugin/plugin_api.hpp"
 
 namespace strand::loads {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Simple load histories: constant, linear ramp, harmonic, and a rectangular/triangular pulse.
-#include "core/time_function.hpp"
+#include "core/api/time_function.hpp"
 
 namespace strand::loads {
 

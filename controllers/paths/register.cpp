@@ -3,7 +3,7 @@
 #include "controllers/paths/rest_to_rest_cubic.hpp"
 #include "controllers/paths/rest_to_rest_cycloidal.hpp"
 #include "controllers/paths/rest_to_rest_quintic.hpp"
-#include "core/plugin_api.hpp"
+#include "core/plugin/plugin_api.hpp"
 
 namespace strand::paths {
 

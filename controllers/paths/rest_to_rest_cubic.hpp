@@ -3,7 +3,7 @@
 // jumps at the ends), held constant after the manoeuvre.
 #include <array>
 
-#include "core/time_function.hpp"
+#include "core/api/time_function.hpp"
 
 namespace strand::paths {
 

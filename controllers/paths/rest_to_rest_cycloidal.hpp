@@ -2,7 +2,7 @@
 // Cycloidal rest-to-rest desired path: θ0 = θs + Δ (s − sin(2π s)/(2π)), s = (t − t_start)/D.
 // Value, rate and acceleration are continuous (the acceleration is zero at both ends; the
 // jerk jumps there).
-#include "core/time_function.hpp"
+#include "core/api/time_function.hpp"
 
 namespace strand::paths {
 

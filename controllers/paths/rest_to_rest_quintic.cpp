@@ -4,7 +4,7 @@
 
 #include <Eigen/Dense>
 
-#include "core/error.hpp"
+#include "core/api/error.hpp"
 
 namespace strand::paths {
 

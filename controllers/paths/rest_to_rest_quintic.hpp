@@ -4,7 +4,7 @@
 // both ends of the manoeuvre, held constant after it.
 #include <array>
 
-#include "core/time_function.hpp"
+#include "core/api/time_function.hpp"
 
 namespace strand::paths {
 

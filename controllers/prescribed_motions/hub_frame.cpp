@@ -3,7 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 
-#include "core/error.hpp"
+#include "core/api/error.hpp"
 
 namespace strand::prescribed_motions {
 

@@ -11,7 +11,7 @@
 #include <Eigen/Core>
 #include <optional>
 
-#include "core/controller.hpp"
+#include "core/api/controller.hpp"
 
 namespace strand::prescribed_motions {
 

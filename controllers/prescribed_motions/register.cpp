@@ -3,7 +3,7 @@
 
 #include "controllers/prescribed_motions/hub_frame.hpp"
 #include "controllers/prescribed_motions/spin_up.hpp"
-#include "core/plugin_api.hpp"
+#include "core/plugin/plugin_api.hpp"
 
 namespace strand::prescribed_motions {
 

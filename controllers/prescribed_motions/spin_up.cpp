@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/error.hpp"
+#include "core/api/error.hpp"
 
 namespace strand::prescribed_motions {
 

@@ -9,7 +9,7 @@
 //
 // Value, rate and acceleration are continuous (ψ'' = 0 at t = 0 and t = T). With ω = 6 rad/s
 // and T = 15 s: ψ = (6/15)[t²/2 + (15/2π)² (cos(2πt/15) − 1)], then 6t − 45.
-#include "core/time_function.hpp"
+#include "core/api/time_function.hpp"
 
 namespace strand::prescribed_motions {
 

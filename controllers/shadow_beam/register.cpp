@@ -2,7 +2,7 @@
 #include <cmath>
 
 #include "controllers/shadow_beam/shadow_beam.hpp"
-#include "core/plugin_api.hpp"
+#include "core/plugin/plugin_api.hpp"
 
 namespace strand::shadow_beam {
 

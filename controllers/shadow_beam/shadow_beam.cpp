@@ -6,7 +6,7 @@
 #include <numbers>
 #include <utility>
 
-#include "core/error.hpp"
+#include "core/api/error.hpp"
 
 namespace strand::shadow_beam {
 

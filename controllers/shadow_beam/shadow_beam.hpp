@@ -21,9 +21,9 @@
 #include <string>
 #include <vector>
 
-#include "core/controller.hpp"
-#include "core/time_function.hpp"
-#include "core/types.hpp"
+#include "core/api/controller.hpp"
+#include "core/api/time_function.hpp"
+#include "core/api/types.hpp"
 
 namespace strand::shadow_beam {
 

@@ -4,8 +4,9 @@
 #   lib/libstrand_core.so               the core library
 #   lib/libstrand_testing.a             the SDK test helpers (strand::testing)
 #   lib/strand/plugins/*.so             the built-in plugins (by strand_add_plugin; RPATH $ORIGIN/../..)
-#   include/strand/core/*.hpp           the public headers, included as "core/..."
-#   include/strand/core/linalg/linear_solver.hpp
+#   include/strand/core/api/*.hpp       what a plugin implements and calls (elements, controllers,
+#                                       integrators and the equations they see, parameters, errors)
+#   include/strand/core/plugin/*.hpp    registration, the ABI record, the loader
 #   include/strand/sdk/*.hpp            the SDK test-helper headers, included as "sdk/..."
 #   lib/cmake/strand/                   the CMake package: find_package(strand) gives strand::core,
 #                                       strand::testing and strand_add_plugin()
@@ -18,11 +19,12 @@ install(TARGETS strand_core strand_testing EXPORT strandTargets
         LIBRARY DESTINATION lib
         ARCHIVE DESTINATION lib)
 
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/ DESTINATION include/strand/core
-        FILES_MATCHING PATTERN "*.hpp"
-        PATTERN "linalg" EXCLUDE  # the solver backends are private; only their interface is public
-        PATTERN "cmake" EXCLUDE)
-install(FILES ${PROJECT_SOURCE_DIR}/core/linalg/linear_solver.hpp DESTINATION include/strand/core/linalg)
+# The SDK is core/api and core/plugin: nothing in them includes the rest of core
+# (tests/architecture/check_layers.py), and each compiles on its own (tests/sdk).
+foreach(folder api plugin)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/${folder}/ DESTINATION include/strand/core/${folder}
+          FILES_MATCHING PATTERN "*.hpp")
+endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/plugins/sdk/include/sdk DESTINATION include/strand
         FILES_MATCHING PATTERN "*.hpp")
 

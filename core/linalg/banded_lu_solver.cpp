@@ -6,7 +6,7 @@
 #include <numeric>
 #include <type_traits>
 
-#include "core/error.hpp"
+#include "core/api/error.hpp"
 #include "core/linalg/umfpack_solver.hpp"
 
 namespace strand {

@@ -1,6 +1,6 @@
 #include "core/linalg/dense_lu_solver.hpp"
 
-#include "core/error.hpp"
+#include "core/api/error.hpp"
 
 namespace strand {
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <type_traits>
 
-#include "core/error.hpp"
+#include "core/api/error.hpp"
 
 namespace strand {
 

@@ -1,6 +1,6 @@
 #include "core/linalg/linear_solver.hpp"
 
-#include "core/error.hpp"
+#include "core/api/error.hpp"
 #include "core/linalg/banded_lu_solver.hpp"
 #include "core/linalg/cholmod_solver.hpp"
 #include "core/linalg/dense_lu_solver.hpp"
@@ -59,11 +59,19 @@ std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, int si
   throw Error("unknown linear solver '" + name + "'; expected one of: " + valid);
 }
 
+std::string resolved_linear_solver_name(const std::string& name, const SparseMatrix& pattern,
+                                        bool symmetric_positive_definite) {
+  if (name != "auto") return name;
+  const int size = static_cast<int>(pattern.rows());
+  if (size <= kDenseThreshold) return "dense";
+  if (prefer_banded(pattern)) return "banded";
+  return symmetric_positive_definite ? "cholmod" : "klu";
+}
+
 std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, const SparseMatrix& pattern,
                                                  bool symmetric_positive_definite) {
-  const int size = static_cast<int>(pattern.rows());
-  if (name == "auto" && size > kDenseThreshold && prefer_banded(pattern)) return std::make_unique<BandedLuSolver>();
-  return make_linear_solver(name, size, symmetric_positive_definite);
+  return make_linear_solver(resolved_linear_solver_name(name, pattern, symmetric_positive_definite),
+                            static_cast<int>(pattern.rows()), symmetric_positive_definite);
 }
 
 }  // namespace strand

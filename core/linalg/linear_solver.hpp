@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "core/error.hpp"
-#include "core/types.hpp"
+#include "core/api/error.hpp"
+#include "core/api/types.hpp"
 
 namespace strand {
 
@@ -49,5 +49,11 @@ std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, int si
 /// its border (band_structure_of), holds few more entries than the pattern (linear_solver.cpp).
 std::unique_ptr<LinearSolver> make_linear_solver(const std::string& name, const SparseMatrix& pattern,
                                                  bool symmetric_positive_definite = false);
+
+/// The solver make_linear_solver(name, pattern, ...) makes, by name: `name` itself unless it is
+/// "auto" (then "banded", "dense", "cholmod" or "klu"). Lets a caller that treats one solver
+/// specially (band assembly) make that one itself.
+std::string resolved_linear_solver_name(const std::string& name, const SparseMatrix& pattern,
+                                        bool symmetric_positive_definite = false);
 
 }  // namespace strand

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "core/error.hpp"
+#include "core/api/error.hpp"
 
 namespace strand {
 

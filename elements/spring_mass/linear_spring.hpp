@@ -3,7 +3,7 @@
 // P = k (n·(u2 − u1)) [−n; n]. Massless; use point_mass for inertia.
 #include <Eigen/Core>
 
-#include "core/element.hpp"
+#include "core/api/element.hpp"
 
 namespace strand::spring_mass {
 

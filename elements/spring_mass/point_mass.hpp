@@ -1,6 +1,6 @@
 #pragma once
 // A point mass on one node (ux, uy): M = m I, no internal force.
-#include "core/element.hpp"
+#include "core/api/element.hpp"
 
 namespace strand::spring_mass {
 

@@ -1,5 +1,5 @@
 // Registers `linear_spring` and `point_mass`, the elements of the spring–mass demo.
-#include "core/plugin_api.hpp"
+#include "core/plugin/plugin_api.hpp"
 #include "elements/spring_mass/linear_spring.hpp"
 #include "elements/spring_mass/point_mass.hpp"
 

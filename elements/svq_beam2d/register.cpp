@@ -1,6 +1,6 @@
 // Registers the Simo–Vu-Quoc plane beam: `svq_beam2d` (two nodes, one-point integration) and
 // `svq_beam2d3` (three nodes, two-point integration).
-#include "core/plugin_api.hpp"
+#include "core/plugin/plugin_api.hpp"
 #include "elements/svq_beam2d/svq_beam2d.hpp"
 
 namespace strand::svq {

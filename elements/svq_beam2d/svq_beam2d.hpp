@@ -15,9 +15,9 @@
 
 #include <Eigen/Dense>
 
-#include "core/conserving_element.hpp"
-#include "core/element.hpp"
-#include "core/element_results.hpp"
+#include "core/api/conserving_element.hpp"
+#include "core/api/element.hpp"
+#include "core/api/element_results.hpp"
 
 namespace strand::svq {
 

@@ -7,7 +7,7 @@
 //
 // the convergence test (residual ratio, ||R|| below the round-off floor, or a round-off
 // plateau: a full update that does not halve an ||R|| already near the internal forces'
-// round-off, System::force_roundoff(), measured at the predictor and held for the step), the
+// round-off, Equations::force_roundoff(), measured at the predictor and held for the step), the
 // backtracking line search on ||R|| (λ halved while the full update does not decrease
 // ||R||), the iteration limit and the StepReport. Header-only, no allocation: the residual
 // and the correction are the caller's vectors, sized in start().
@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "core/integrator.hpp"
-#include "core/system.hpp"
+#include "core/api/integrator.hpp"
+#include "core/api/integrator.hpp"
 
 namespace strand::alpha_family {
 
@@ -32,9 +32,9 @@ struct NewtonSettings {
   double tolerance = 1e-8;
   int max_iterations = 20;
   Criterion criterion = Criterion::initial_ratio;
-  /// A residual below roundoff_floor·System::force_magnitude() counts as converged.
+  /// A residual below roundoff_floor·Equations::force_magnitude() counts as converged.
   double roundoff_floor = 1e-13;
-  /// A full update that does not halve ||R|| while ||R|| <= plateau_factor·System::force_roundoff()
+  /// A full update that does not halve ||R|| while ||R|| <= plateau_factor·Equations::force_roundoff()
   /// ends the iteration as converged at the better iterate: Newton cannot reduce a residual
   /// made of round-off (near rest, stiff axial members, many equations), while any residual it
   /// can reduce it at least halves. 0 disables the test.
@@ -67,7 +67,7 @@ inline bool predicts_convergence(double previous, double current, double thresho
 
 /// Runs Newton from the iterate the caller has set up (its predictor).
 ///   residual(tangent): evaluates R into r at the current iterate, with tangent also the Newton
-///               matrix in the System (System::evaluate with the scheme's MatrixCoefficients);
+///               matrix (Equations::evaluate with the scheme's MatrixCoefficients);
 ///               returns ||R||. Without tangent, R alone (the same vector up to the order of
 ///               its sums): asked for where quadratic convergence predicts the end of the step
 ///               (predicts_convergence), so that a step's last evaluation, which only confirms
@@ -75,20 +75,20 @@ inline bool predicts_convergence(double previous, double current, double thresho
 ///   move(λ):    iterate ← iterate + λ·correction.
 /// On return the last residual() call was at the final iterate (converged or not).
 template <class Residual, class Move>
-StepReport solve_newton(System& system, const NewtonSettings& s, const Vector& r, Vector& correction,
+StepReport solve_newton(Equations& equations, const NewtonSettings& s, const Vector& r, Vector& correction,
                         Residual&& residual, Move&& move) {
   StepReport report;
   report.residual_norms.reserve(static_cast<std::size_t>(s.max_iterations) + 1);
   double norm = residual(true);  // measures the round-off yardstick, held for the step's iterates
-  bool have_tangent = true;      // the System's Newton matrix is the current iterate's
+  bool have_tangent = true;      // the Newton matrix is the current iterate's
   report.residual_norms.push_back(norm);
   struct HeldRoundoff {
-    System& system;
-    explicit HeldRoundoff(System& s) : system(s) { system.hold_force_roundoff(true); }
-    ~HeldRoundoff() { system.hold_force_roundoff(false); }
+    Equations& equations;
+    explicit HeldRoundoff(Equations& s) : equations(s) { equations.hold_force_roundoff(true); }
+    ~HeldRoundoff() { equations.hold_force_roundoff(false); }
     HeldRoundoff(const HeldRoundoff&) = delete;
     HeldRoundoff& operator=(const HeldRoundoff&) = delete;
-  } held(system);
+  } held(equations);
   for (int i = 0;; ++i) {
     if (!std::isfinite(norm)) {
       report.message = "the residual became NaN or infinite (||R||: " + residual_history(report.residual_norms) + ")";
@@ -98,7 +98,7 @@ StepReport solve_newton(System& system, const NewtonSettings& s, const Vector& r
     const double previous = i > 0 ? report.residual_norms[report.residual_norms.size() - 2] : first;
     const double reference = s.criterion == Criterion::initial_ratio ? first : previous;
     const bool below_ratio = i > 0 ? norm <= s.tolerance * reference : norm == 0.0;
-    const double floor = s.roundoff_floor * system.force_magnitude();
+    const double floor = s.roundoff_floor * equations.force_magnitude();
     if (below_ratio || norm <= floor) break;
     if (i == s.max_iterations) {
       report.message = "Newton did not converge in " + std::to_string(s.max_iterations) +
@@ -106,7 +106,7 @@ StepReport solve_newton(System& system, const NewtonSettings& s, const Vector& r
       return report;
     }
     if (!have_tangent) residual(true);  // the prediction missed: the matrix at this iterate
-    if (!system.factorize_and_solve(r, correction)) {  // J Δ = R
+    if (!equations.factorize_and_solve(r, correction)) {  // J Δ = R
       report.message = "the effective matrix is singular (||R||: " + residual_history(report.residual_norms) + ")";
       return report;
     }
@@ -117,7 +117,7 @@ StepReport solve_newton(System& system, const NewtonSettings& s, const Vector& r
     const double threshold = std::max(s.tolerance * (s.criterion == Criterion::initial_ratio ? first : norm), floor);
     have_tangent = !(i > 0 && predicts_convergence(previous, norm, threshold));
     double trial = residual(have_tangent);
-    if (!(trial < 0.5 * norm) && std::isfinite(trial) && std::min(trial, norm) <= s.plateau_factor * system.force_roundoff()) {
+    if (!(trial < 0.5 * norm) && std::isfinite(trial) && std::min(trial, norm) <= s.plateau_factor * equations.force_roundoff()) {
       if (!(trial < norm)) {
         move(-1.0);  // keep the better iterate (and its residual in the caller's vector)
         residual(false);

@@ -3,7 +3,7 @@
 // ranges, so that `tolerance`, `criterion`, ... mean the same in every dynamic integrator.
 #include <string>
 
-#include "core/params.hpp"
+#include "core/api/params.hpp"
 #include "integrators/common/newton_on_accelerations.hpp"
 
 namespace strand::alpha_family {

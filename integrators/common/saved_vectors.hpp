@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "core/error.hpp"
-#include "core/types.hpp"
+#include "core/api/error.hpp"
+#include "core/api/types.hpp"
 
 namespace strand {
 

@@ -9,9 +9,9 @@
 // moves a rigidly rotating body exactly along the midpoint's infinitesimal rotation. It keeps
 // the energy (exactly, without loads), the linear momentum and the angular momentum of free
 // systems, to the Newton tolerance. Every element must implement ConservingElement
-// (core/conserving_element.hpp). See README.md.
-#include "core/integrator.hpp"
-#include "core/system.hpp"
+// (core/api/conserving_element.hpp). See README.md.
+#include "core/api/integrator.hpp"
+#include "core/api/integrator.hpp"
 
 namespace strand::energy_momentum {
 
@@ -36,12 +36,12 @@ struct EnergyMomentumSettings {
 class EnergyMomentumIntegrator final : public Integrator {
  public:
   explicit EnergyMomentumIntegrator(const EnergyMomentumSettings& settings) : s_(settings) {}
-  StepReport start(System& system, State& state) override;
-  StepReport step(System& system, State& state, double dt) override;
+  StepReport start(Equations& equations, State& state) override;
+  StepReport step(Equations& equations, State& state, double dt) override;
 
  private:
   /// r = F_m − P_alg − (2/Δt²) M (Δq − Δt v0) at d1 = d_; returns ||r||.
-  double residual(System& system, const State& start, double dt, const MatrixCoefficients* coefficients);
+  double residual(Equations& equations, const State& start, double dt, const MatrixCoefficients* coefficients);
   EnergyMomentumSettings s_;
   Vector d_, f_, r_, dd_, dq_, w_;  // iterate d1, forces, residual, correction, Δq, work; sized once
 };

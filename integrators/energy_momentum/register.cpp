@@ -1,5 +1,5 @@
 // Registers the `energy_momentum` integrator.
-#include "core/plugin_api.hpp"
+#include "core/plugin/plugin_api.hpp"
 #include "integrators/energy_momentum/energy_momentum.hpp"
 
 namespace strand::energy_momentum {

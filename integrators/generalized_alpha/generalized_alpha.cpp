@@ -21,38 +21,28 @@ void GeneralizedAlphaIntegrator::Converged::size(int n) {
   for (Vector* w : {&d, &v, &x_ddot, &aux}) w->setZero(n);
 }
 
-StepReport GeneralizedAlphaIntegrator::start(System& system, State& state) {
-  StepReport report;
-  const int n = system.size();
+StepReport GeneralizedAlphaIntegrator::start(Equations& equations, State& state) {
+  const int n = equations.size();
   for (Vector* w : {&d_, &v_, &a_, &f_, &r_, &da_, &d_mid_, &v_mid_, &a_mid_, &x_ddot_}) w->setZero(n);
   last_.size(n);
   before_last_.size(n);
-  // Consistent start: M a_0 = F(0, d_0, v_0) − P(d_0, v_0).
-  system.evaluate(state.t, state.d, state.v, f_);
-  if (!f_.allFinite()) {
-    report.message = "the initial forces are not finite (NaN or infinity)";
-    return report;
-  }
-  if (!system.solve_mass(f_, state.a)) {
-    report.message = "the mass matrix is singular: every free DOF needs mass for the initial acceleration";
-    return report;
-  }
+  StepReport report = initial_acceleration(equations, state, f_);  // M a0 = F(t0, d0, v0) − P(d0, v0)
+  if (!report.converged) return report;
   last_.t = state.t;
   last_.d = state.d;
   last_.v = state.v;
   last_.x_ddot = state.a;
   last_.aux = state.a;  // a_0 = ẍ_0
   last_.valid = true;
-  report.converged = true;
   return report;
 }
 
-StepReport GeneralizedAlphaIntegrator::step(System& system, State& state, double dt) {
-  return s_.forces_at == ForcesAt::interpolated_state ? step_interpolated_state(system, state, dt)
-                                                      : step_end_of_step(system, state, dt);
+StepReport GeneralizedAlphaIntegrator::step(Equations& equations, State& state, double dt) {
+  return s_.forces_at == ForcesAt::interpolated_state ? step_interpolated_state(equations, state, dt)
+                                                      : step_end_of_step(equations, state, dt);
 }
 
-StepReport GeneralizedAlphaIntegrator::step_interpolated_state(System& system, State& state, double dt) {
+StepReport GeneralizedAlphaIntegrator::step_interpolated_state(Equations& equations, State& state, double dt) {
   const AlphaCoefficients& c = s_.c;
   const double t_mid = state.t + (1.0 - c.alpha_f) * dt;  // t_{n+1−α_f}
   const double bdt2 = c.beta * dt * dt;
@@ -70,9 +60,9 @@ StepReport GeneralizedAlphaIntegrator::step_interpolated_state(System& system, S
     d_mid_ = (1.0 - c.alpha_f) * d_ + c.alpha_f * state.d;
     v_mid_ = (1.0 - c.alpha_f) * v_ + c.alpha_f * state.v;
     a_mid_ = (1.0 - c.alpha_m) * a_ + c.alpha_m * state.a;
-    system.evaluate(t_mid, d_mid_, v_mid_, f_, tangent ? &coefficients : nullptr);
+    equations.evaluate(t_mid, d_mid_, v_mid_, f_, tangent ? &coefficients : nullptr);
     r_ = f_;
-    system.subtract_mass_times(a_mid_, r_);
+    equations.subtract_mass_times(a_mid_, r_);
     return r_.norm();
   };
   const auto move = [&](double length) {  // a += λΔa, d += λβΔt²Δa, v += λγΔtΔa
@@ -80,7 +70,7 @@ StepReport GeneralizedAlphaIntegrator::step_interpolated_state(System& system, S
     v_ += (length * gdt) * da_;
     a_ += length * da_;
   };
-  StepReport report = alpha_family::solve_newton(system, s_.newton, r_, da_, residual, move);
+  StepReport report = alpha_family::solve_newton(equations, s_.newton, r_, da_, residual, move);
   if (!report.converged) return report;  // state unchanged
   state.t += dt;
   state.d = d_;
@@ -95,7 +85,7 @@ const Vector& GeneralizedAlphaIntegrator::auxiliary_of(const State& state) const
   return state.a;
 }
 
-StepReport GeneralizedAlphaIntegrator::step_end_of_step(System& system, State& state, double dt) {
+StepReport GeneralizedAlphaIntegrator::step_end_of_step(Equations& equations, State& state, double dt) {
   const AlphaCoefficients& c = s_.c;
   const Vector& aux_n = auxiliary_of(state);
   const double t1 = state.t + dt;
@@ -113,9 +103,9 @@ StepReport GeneralizedAlphaIntegrator::step_end_of_step(System& system, State& s
 
   // R = (F − P)(t_{n+1}, d_{n+1}, v_{n+1}) − M ẍ_{n+1}
   const auto residual = [&](bool tangent) {
-    system.evaluate(t1, d_, v_, f_, tangent ? &coefficients : nullptr);
+    equations.evaluate(t1, d_, v_, f_, tangent ? &coefficients : nullptr);
     r_ = f_;
-    system.subtract_mass_times(x_ddot_, r_);
+    equations.subtract_mass_times(x_ddot_, r_);
     return r_.norm();
   };
   const auto move = [&](double length) {  // ẍ += λΔ, a += λcΔ, d += λβΔt²cΔ, v += λγΔtcΔ
@@ -124,7 +114,7 @@ StepReport GeneralizedAlphaIntegrator::step_end_of_step(System& system, State& s
     d_ += (length * aux_per_accel * bdt2) * da_;
     v_ += (length * aux_per_accel * gdt) * da_;
   };
-  StepReport report = alpha_family::solve_newton(system, s_.newton, r_, da_, residual, move);
+  StepReport report = alpha_family::solve_newton(equations, s_.newton, r_, da_, residual, move);
   if (!report.converged) return report;  // state and the kept a_n unchanged: a retry sees the same equations
   // Keep the state stepped from (it may be the last one: aux_n refers into last_) and the new one.
   if (&aux_n == &before_last_.aux) std::swap(last_, before_last_);  // redone from the state before

@@ -26,8 +26,8 @@
 //     β′ = β(1−α_f)/(1−α_m); state.a is ẍ_{n+1}, which satisfies the equation of motion.
 //
 // Consistent start: a_0 (and ẍ_0) from M a_0 = (F − P)(0, d_0, v_0). See README.md.
-#include "core/integrator.hpp"
-#include "core/system.hpp"
+#include "core/api/integrator.hpp"
+#include "core/api/integrator.hpp"
 #include "integrators/common/newton_on_accelerations.hpp"
 
 namespace strand::generalized_alpha {
@@ -52,16 +52,16 @@ class GeneralizedAlphaIntegrator final : public Integrator {
  public:
   explicit GeneralizedAlphaIntegrator(const GeneralizedAlphaSettings& settings) : s_(settings) {}
   /// Sizes the work vectors; a_0 from M a_0 = (F − P)_0 (the auxiliary a_0 = ẍ_0 too).
-  StepReport start(System& system, State& state) override;
-  StepReport step(System& system, State& state, double dt) override;
+  StepReport start(Equations& equations, State& state) override;
+  StepReport step(Equations& equations, State& state, double dt) override;
   /// end_of_step's last two converged states: [valid, t, d, v, ẍ, a] each (also kept, unused,
   /// for interpolated_state).
   std::vector<double> save_state() const override;
   void restore_state(std::span<const double> state) override;
 
  private:
-  StepReport step_interpolated_state(System& system, State& state, double dt);
-  StepReport step_end_of_step(System& system, State& state, double dt);
+  StepReport step_interpolated_state(Equations& equations, State& state, double dt);
+  StepReport step_end_of_step(Equations& equations, State& state, double dt);
   /// A converged end_of_step state and its auxiliary acceleration.
   struct Converged {
     bool valid = false;

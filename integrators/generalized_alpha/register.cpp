@@ -1,5 +1,5 @@
 // Registers the `generalized_alpha` integrator.
-#include "core/plugin_api.hpp"
+#include "core/plugin/plugin_api.hpp"
 #include "integrators/common/newton_params.hpp"
 #include "integrators/generalized_alpha/generalized_alpha.hpp"
 

@@ -14,48 +14,38 @@ HhtSettings HhtSettings::from_alpha(double alpha) {
   return s;
 }
 
-StepReport HhtIntegrator::start(System& system, State& state) {
-  StepReport report;
-  const int n = system.size();
+StepReport HhtIntegrator::start(Equations& equations, State& state) {
+  const int n = equations.size();
   for (Vector* w : {&d_, &v_, &a_, &f_, &r_, &da_, &f_n_}) w->setZero(n);
   for (Converged* c : {&last_, &before_last_}) {
     c->valid = false;
     for (Vector* w : {&c->d, &c->v, &c->force}) w->setZero(n);
   }
-  // Consistent initial acceleration: M a_0 = F(0, d_0, v_0) − P(d_0, v_0).
-  system.evaluate(state.t, state.d, state.v, last_.force);
-  if (!last_.force.allFinite()) {
-    report.message = "the initial forces are not finite (NaN or infinity)";
-    return report;
-  }
-  if (!system.solve_mass(last_.force, state.a)) {
-    report.message = "the mass matrix is singular: every free DOF needs mass for the initial acceleration";
-    return report;
-  }
+  StepReport report = initial_acceleration(equations, state, last_.force);  // M a0 = F(t0, d0, v0) − P(d0, v0)
+  if (!report.converged) return report;
   last_.t = state.t;
   last_.d = state.d;
   last_.v = state.v;
   last_.valid = true;
-  report.converged = true;
   return report;
 }
 
-const Vector& HhtIntegrator::force_of(System& system, const State& state) {
+const Vector& HhtIntegrator::force_of(Equations& equations, const State& state) {
   if (last_.matches(state)) return last_.force;
   if (before_last_.matches(state)) return before_last_.force;
-  system.evaluate(state.t, state.d, state.v, f_n_);  // a state this integrator did not produce
+  equations.evaluate(state.t, state.d, state.v, f_n_);  // a state this integrator did not produce
   return f_n_;
 }
 
-double HhtIntegrator::residual(System& system, double t, const MatrixCoefficients* coefficients, const Vector& force_n) {
-  system.evaluate(t, d_, v_, f_, coefficients);
+double HhtIntegrator::residual(Equations& equations, double t, const MatrixCoefficients* coefficients, const Vector& force_n) {
+  equations.evaluate(t, d_, v_, f_, coefficients);
   r_ = (1.0 + s_.alpha) * f_ - s_.alpha * force_n;
-  system.subtract_mass_times(a_, r_);
+  equations.subtract_mass_times(a_, r_);
   return r_.norm();
 }
 
-StepReport HhtIntegrator::step(System& system, State& state, double dt) {
-  const Vector& force_n = force_of(system, state);
+StepReport HhtIntegrator::step(Equations& equations, State& state, double dt) {
+  const Vector& force_n = force_of(equations, state);
   const double t1 = state.t + dt;
   const double bdt2 = s_.beta * dt * dt;
   const double gdt = s_.gamma * dt;
@@ -68,7 +58,7 @@ StepReport HhtIntegrator::step(System& system, State& state, double dt) {
   a_.setZero();
 
   StepReport report = alpha_family::solve_newton(
-      system, s_.newton, r_, da_, [&](bool tangent) { return residual(system, t1, tangent ? &coefficients : nullptr, force_n); },
+      equations, s_.newton, r_, da_, [&](bool tangent) { return residual(equations, t1, tangent ? &coefficients : nullptr, force_n); },
       [&](double length) {  // a += λΔa, d += λβΔt²Δa, v += λγΔtΔa
         d_ += (length * bdt2) * da_;
         v_ += (length * gdt) * da_;

@@ -11,8 +11,8 @@
 // (spectral radius (1 + α)/(1 − α) as ωΔt → ∞); α = 0 is the trapezoidal rule. F is
 // evaluated at t_{n+1} and at t_n, so (1 + α) F_{n+1} − α F_n is HHT's load at t_{n+1+α}.
 // See README.md.
-#include "core/integrator.hpp"
-#include "core/system.hpp"
+#include "core/api/integrator.hpp"
+#include "core/api/integrator.hpp"
 #include "integrators/common/newton_on_accelerations.hpp"
 
 namespace strand::hht {
@@ -31,12 +31,12 @@ class HhtIntegrator final : public Integrator {
  public:
   explicit HhtIntegrator(const HhtSettings& settings) : s_(settings) {}
   /// Sizes the work vectors, a_0 from M a_0 = (F − P)_0, and keeps (F − P)_0.
-  StepReport start(System& system, State& state) override;
+  StepReport start(Equations& equations, State& state) override;
   /// Advances from the state at t_n. (F − P)_n is the one kept from the last converged step
   /// (or start()) when the state is that step's result — or the step's before it, when a
   /// step accepted by Newton was rejected afterwards (an error control) and is redone from
   /// the state before — else it is evaluated at the state.
-  StepReport step(System& system, State& state, double dt) override;
+  StepReport step(Equations& equations, State& state, double dt) override;
   /// The last two converged states with their (F − P): [valid, t, d, v, force] each.
   std::vector<double> save_state() const override;
   void restore_state(std::span<const double> state) override;
@@ -50,9 +50,9 @@ class HhtIntegrator final : public Integrator {
     bool matches(const State& s) const { return valid && s.t == t && s.d == d && s.v == v; }
   };
   /// (F − P)_n for the state a step starts from (kept, or evaluated into f_n_).
-  const Vector& force_of(System& system, const State& state);
+  const Vector& force_of(Equations& equations, const State& state);
   /// R = (1 + α)(F − P)(t, d_, v_) − α (F − P)_n − M a_ into r_, and the Newton matrix; ||R||.
-  double residual(System& system, double t, const MatrixCoefficients* coefficients, const Vector& force_n);
+  double residual(Equations& equations, double t, const MatrixCoefficients* coefficients, const Vector& force_n);
 
   HhtSettings s_;
   Vector d_, v_, a_, f_, r_, da_;  // iterate at n+1, (F − P) there, residual, correction

@@ -4,34 +4,22 @@
 
 namespace strand::newmark {
 
-StepReport NewmarkIntegrator::start(System& system, State& state) {
-  StepReport report;
-  const int n = system.size();
+StepReport NewmarkIntegrator::start(Equations& equations, State& state) {
+  const int n = equations.size();
   for (Vector* w : {&d_, &v_, &a_, &r_, &da_}) w->setZero(n);
   // a_{n−1} only for the two-step predictor (a large model keeps a vector less otherwise).
   if (s_.predictor == Predictor::two_step) a_before_.setZero(n);
   has_before_ = false;
-  // Consistent initial acceleration: M a0 = F(0, d0, v0) − P(d0, v0).
-  system.evaluate(state.t, state.d, state.v, r_);
-  if (!r_.allFinite()) {
-    report.message = "the initial forces are not finite (NaN or infinity)";
-    return report;
-  }
-  if (!system.solve_mass(r_, state.a)) {
-    report.message = "the mass matrix is singular: every free DOF needs mass for the initial acceleration";
-    return report;
-  }
-  report.converged = true;
-  return report;
+  return initial_acceleration(equations, state, r_);  // M a0 = F(t0, d0, v0) − P(d0, v0)
 }
 
 // r = F − P − M a at the current iterate; returns ||r||.
-double NewmarkIntegrator::residual(System& system, double t, const MatrixCoefficients* coefficients) {
-  system.evaluate(t, d_, v_, r_, coefficients, &a_);
+double NewmarkIntegrator::residual(Equations& equations, double t, const MatrixCoefficients* coefficients) {
+  equations.evaluate(t, d_, v_, r_, coefficients, &a_);
   return r_.norm();
 }
 
-StepReport NewmarkIntegrator::step(System& system, State& state, double dt) {
+StepReport NewmarkIntegrator::step(Equations& equations, State& state, double dt) {
   const double t1 = state.t + dt;
   const double bdt2 = s_.beta * dt * dt;
   const double gdt = s_.gamma * dt;
@@ -56,7 +44,7 @@ StepReport NewmarkIntegrator::step(System& system, State& state, double dt) {
   }
 
   StepReport report = alpha_family::solve_newton(
-      system, s_.newton, r_, da_, [&](bool tangent) { return residual(system, t1, tangent ? &coefficients : nullptr); },
+      equations, s_.newton, r_, da_, [&](bool tangent) { return residual(equations, t1, tangent ? &coefficients : nullptr); },
       [&](double length) {  // Eqs. 19–21 along λΔa: a += λΔa, d += λβΔt²Δa, v += λγΔtΔa
         const double cd = length * bdt2, cv = length * gdt;
         for (Eigen::Index i = 0; i < da_.size(); ++i) {

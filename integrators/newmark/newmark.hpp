@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "core/integrator.hpp"
-#include "core/system.hpp"
+#include "core/api/integrator.hpp"
+#include "core/api/integrator.hpp"
 #include "integrators/common/newton_on_accelerations.hpp"
 
 namespace strand::newmark {
@@ -38,14 +38,14 @@ struct NewmarkSettings {
 class NewmarkIntegrator final : public Integrator {
  public:
   explicit NewmarkIntegrator(const NewmarkSettings& settings) : s_(settings) {}
-  StepReport start(System& system, State& state) override;
-  StepReport step(System& system, State& state, double dt) override;
+  StepReport start(Equations& equations, State& state) override;
+  StepReport step(Equations& equations, State& state, double dt) override;
   /// The acceleration before the last (for the two-step predictor).
   std::vector<double> save_state() const override;
   void restore_state(std::span<const double> state) override;
 
  private:
-  double residual(System& system, double t, const MatrixCoefficients* coefficients);
+  double residual(Equations& equations, double t, const MatrixCoefficients* coefficients);
   NewmarkSettings s_;
   Vector d_, v_, a_, r_, da_;  // iterates and work vectors, sized once
   Vector a_before_;             // a_{n−1} before the last step (two-step predictor only)

@@ -1,5 +1,5 @@
 // Registers the `newmark` integrator.
-#include "core/plugin_api.hpp"
+#include "core/plugin/plugin_api.hpp"
 #include "integrators/common/newton_params.hpp"
 #include "integrators/newmark/newmark.hpp"
 

@@ -1,5 +1,5 @@
 // Registers the `static` integrator.
-#include "core/plugin_api.hpp"
+#include "core/plugin/plugin_api.hpp"
 #include "integrators/static/static_solver.hpp"
 
 namespace strand::static_solver {

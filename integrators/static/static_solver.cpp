@@ -11,13 +11,13 @@ namespace {
 constexpr MatrixCoefficients kStiffnessOnly{0.0, 0.0, 1.0};  // J = ∂P/∂d − ∂F/∂d
 }  // namespace
 
-StepReport StaticIntegrator::start(System& system, State& state) {
+StepReport StaticIntegrator::start(Equations& equations, State& state) {
   StepReport report;
-  const int n = system.size();
+  const int n = equations.size();
   for (Vector* w : {&d_, &zero_, &r_, &dd_, &trial_dd_}) w->setZero(n);
   state.v.setZero(n);
   state.a.setZero(n);
-  system.evaluate(state.t, state.d, zero_, r_);
+  equations.evaluate(state.t, state.d, zero_, r_);
   if (!r_.allFinite()) {
     report.message = "the initial forces are not finite (NaN or infinity)";
     return report;
@@ -26,19 +26,19 @@ StepReport StaticIntegrator::start(System& system, State& state) {
   return report;
 }
 
-double StaticIntegrator::residual(System& system, double t, bool with_tangent) {
-  system.evaluate(t, d_, zero_, r_, with_tangent ? &kStiffnessOnly : nullptr);
+double StaticIntegrator::residual(Equations& equations, double t, bool with_tangent) {
+  equations.evaluate(t, d_, zero_, r_, with_tangent ? &kStiffnessOnly : nullptr);
   return r_.norm();
 }
 
-bool StaticIntegrator::trial_accepted(System& system, double trial_norm, double norm, double correction_norm) {
+bool StaticIntegrator::trial_accepted(Equations& equations, double trial_norm, double norm, double correction_norm) {
   if (!std::isfinite(trial_norm)) return false;
   if (s_.line_search_test == LineSearchTest::residual) return trial_norm < norm;
-  system.solve(r_, trial_dd_);  // simplified correction J⁻¹ R(d + λΔd), J still factored
+  equations.solve(r_, trial_dd_);  // simplified correction J⁻¹ R(d + λΔd), J still factored
   return trial_dd_.norm() < correction_norm;
 }
 
-double StaticIntegrator::update(System& system, double t, double norm, bool search, StepReport& report) {
+double StaticIntegrator::update(Equations& equations, double t, double norm, bool search, StepReport& report) {
   const double correction_norm = dd_.norm();
   // The natural-monotonicity test solves with the factors of J at the last iterate, so its
   // trials are evaluated without the tangent (which, assembled into the banded solver's band,
@@ -46,26 +46,26 @@ double StaticIntegrator::update(System& system, double t, double norm, bool sear
   const bool natural = search && s_.line_search_test != LineSearchTest::residual;
   double length = 1.0;
   d_ += dd_;
-  double trial = residual(system, t, !natural);
+  double trial = residual(equations, t, !natural);
   if (!search) return trial;
-  for (int cut = 0; cut < s_.max_line_search_cuts && !trial_accepted(system, trial, norm, correction_norm); ++cut) {
+  for (int cut = 0; cut < s_.max_line_search_cuts && !trial_accepted(equations, trial, norm, correction_norm); ++cut) {
     const double back = 0.5 * length;  // retreat by half the current length
     d_ -= back * dd_;
     length -= back;
     ++report.line_search_cuts;
-    trial = residual(system, t, !natural);
+    trial = residual(equations, t, !natural);
   }
-  if (natural) residual(system, t, true);  // the same residual, with the tangent for the next factorization
+  if (natural) residual(equations, t, true);  // the same residual, with the tangent for the next factorization
   return trial;
 }
 
-StepReport StaticIntegrator::step(System& system, State& state, double dt) {
+StepReport StaticIntegrator::step(Equations& equations, State& state, double dt) {
   StepReport report;
   report.residual_norms.reserve(s_.max_iterations + 1);
   const double t1 = state.t + dt;
 
   d_ = state.d;  // predictor: the equilibrium at t, under the loads at t + dt
-  double norm = residual(system, t1);
+  double norm = residual(equations, t1);
   const double first = norm;
   report.residual_norms.push_back(norm);
   bool negligible_update = false;
@@ -77,20 +77,20 @@ StepReport StaticIntegrator::step(System& system, State& state, double dt) {
     // ||R(i)|| <= tol·||R(0)|| after at least one update (or R(0) = 0), R at round-off
     // level, or the last update negligible.
     const bool below_ratio = report.iterations > 0 ? norm <= s_.tolerance * first : norm == 0.0;
-    if (below_ratio || norm <= s_.roundoff_floor * system.force_magnitude() || negligible_update) break;
+    if (below_ratio || norm <= s_.roundoff_floor * equations.force_magnitude() || negligible_update) break;
     if (report.iterations == s_.max_iterations) {
       report.message = "Newton did not converge in " + std::to_string(s_.max_iterations) +
                        " iterations (||R||: " + alpha_family::residual_history(report.residual_norms) + ")";
       return report;
     }
-    if (!system.factorize()) {
+    if (!equations.factorize()) {
       report.message = "the tangent stiffness is singular (||R||: " + alpha_family::residual_history(report.residual_norms) + ")";
       return report;
     }
-    system.solve(r_, dd_);  // J Δd = R
+    equations.solve(r_, dd_);  // J Δd = R
     ++report.iterations;
     negligible_update = dd_.norm() <= s_.correction_tolerance * d_.norm();
-    norm = update(system, t1, norm, s_.line_search && !negligible_update, report);
+    norm = update(equations, t1, norm, s_.line_search && !negligible_update, report);
     report.residual_norms.push_back(norm);
   }
   state.t = t1;

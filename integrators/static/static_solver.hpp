@@ -4,14 +4,14 @@
 //
 //   R(d) = F(t + Δt, d) − P(d) = 0,
 //
-// iterating  J Δd = R,  d ← d + λ Δd  with the tangent  J = ∂P/∂d − ∂F/∂d  (the System's
+// iterating  J Δd = R,  d ← d + λ Δd  with the tangent  J = ∂P/∂d − ∂F/∂d  (the equations'
 // Newton matrix with MatrixCoefficients{mass 0, damping 0, stiffness 1}); λ = 1 unless the
 // optional line search halves it. Loads ramped in t (e.g. `history: {type: linear_ramp,
 // t1: 1}`) are applied in load steps of the run's Δt; the run driver cuts a load step that
 // fails in half and grows it back, which is the globalization by default. Velocities and
 // accelerations are zero throughout. See README.md.
-#include "core/integrator.hpp"
-#include "core/system.hpp"
+#include "core/api/integrator.hpp"
+#include "core/api/integrator.hpp"
 
 namespace strand::static_solver {
 
@@ -47,17 +47,17 @@ class StaticIntegrator final : public Integrator {
  public:
   explicit StaticIntegrator(const StaticSettings& settings) : s_(settings) {}
   /// Sizes the work vectors and sets v = a = 0; no mass solve (the model needs no mass).
-  StepReport start(System& system, State& state) override;
+  StepReport start(Equations& equations, State& state) override;
   /// Equilibrium under the loads at t + dt, starting from the equilibrium at t.
-  StepReport step(System& system, State& state, double dt) override;
+  StepReport step(Equations& equations, State& state, double dt) override;
 
  private:
   /// R = F(t, d_) − P(d_) into r_, and the tangent J; returns ||R||.
-  double residual(System& system, double t, bool with_tangent = true);
+  double residual(Equations& equations, double t, bool with_tangent = true);
   /// d_ ← d_ + λ Δd, λ = 1 or, with search, from the line search; returns ||R|| there.
-  double update(System& system, double t, double norm, bool search, StepReport& report);
+  double update(Equations& equations, double t, double norm, bool search, StepReport& report);
   /// Whether the line search accepts the trial point just evaluated (see LineSearchTest).
-  bool trial_accepted(System& system, double trial_norm, double norm, double correction_norm);
+  bool trial_accepted(Equations& equations, double trial_norm, double norm, double correction_norm);
 
   StaticSettings s_;
   // Iterate, zero velocities, residual, Newton update, simplified correction; sized in start().

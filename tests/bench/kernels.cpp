@@ -21,12 +21,12 @@
 #include <tuple>
 #include <vector>
 
-#include "core/error.hpp"
+#include "core/api/error.hpp"
 #include "core/linalg/banded_lu_solver.hpp"
 #include "core/linalg/linear_solver.hpp"
-#include "core/plugin_loader.hpp"
-#include "core/scenario.hpp"
-#include "core/system.hpp"
+#include "core/plugin/plugin_loader.hpp"
+#include "core/scenario/scenario.hpp"
+#include "core/assembly/system.hpp"
 #include "test_paths.hpp"
 
 namespace {

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "core/checkpoint.hpp"
+#include "core/run/checkpoint.hpp"
 #include "test_support.hpp"
 
 namespace strand {

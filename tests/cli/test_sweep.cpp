@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "core/sweep.hpp"
+#include "core/analysis/sweep.hpp"
 #include "test_support.hpp"
 
 namespace strand {

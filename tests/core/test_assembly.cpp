@@ -6,10 +6,10 @@
 #include <random>
 #include <string>
 
-#include "core/assembler.hpp"
-#include "core/error.hpp"
+#include "core/assembly/assembler.hpp"
+#include "core/api/error.hpp"
 #include "core/linalg/banded_lu_solver.hpp"
-#include "core/system.hpp"
+#include "core/assembly/system.hpp"
 
 namespace strand {
 namespace {

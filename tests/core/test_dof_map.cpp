@@ -1,8 +1,8 @@
 // DofMap: free DOFs numbered in order, fixed DOFs eliminated.
 #include <gtest/gtest.h>
 
-#include "core/error.hpp"
-#include "core/model.hpp"
+#include "core/api/error.hpp"
+#include "core/model/model.hpp"
 
 namespace strand {
 namespace {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/error.hpp"
+#include "core/api/error.hpp"
 #include "core/linalg/banded_lu_solver.hpp"
 #include "core/linalg/cholmod_solver.hpp"
 #include "core/linalg/klu_solver.hpp"

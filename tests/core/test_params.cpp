@@ -2,7 +2,7 @@
 // and says what was expected.
 #include <gtest/gtest.h>
 
-#include "core/scenario_document.hpp"
+#include "core/scenario/scenario_document.hpp"
 
 namespace strand {
 namespace {

@@ -2,9 +2,9 @@
 // naming its file, and nothing half-registers.
 #include <gtest/gtest.h>
 
-#include "core/plugin_api.hpp"
-#include "core/plugin_loader.hpp"
-#include "core/plugin_ptr.hpp"
+#include "core/plugin/plugin_api.hpp"
+#include "core/plugin/plugin_loader.hpp"
+#include "core/plugin/plugin_ptr.hpp"
 #include "test_support.hpp"
 
 namespace strand {

@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "core/error.hpp"
+#include "core/api/error.hpp"
 #include "core/linalg/klu_solver.hpp"
 #include "core/linalg/linear_solver.hpp"
 

@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <string>
 
-#include "core/plugin_loader.hpp"
-#include "core/scenario.hpp"
-#include "core/system.hpp"
+#include "core/plugin/plugin_loader.hpp"
+#include "core/scenario/scenario.hpp"
+#include "core/assembly/system.hpp"
 #include "test_paths.hpp"
 
 namespace {

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 #include <filesystem>
 
-#include "core/system.hpp"
+#include "core/assembly/system.hpp"
 #include "test_support.hpp"
 
 namespace strand {

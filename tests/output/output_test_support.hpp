@@ -10,7 +10,7 @@
 #include <unistd.h>
 #include <vector>
 
-#include "core/run_job.hpp"
+#include "core/run/run_job.hpp"
 #include "test_support.hpp"
 
 namespace strand::test {

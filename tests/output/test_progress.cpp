@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "core/progress.hpp"
+#include "core/run/progress.hpp"
 #include "output_test_support.hpp"
 
 namespace strand {

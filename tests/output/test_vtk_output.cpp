@@ -5,7 +5,7 @@
 
 #include <functional>
 
-#include "core/element_results.hpp"
+#include "core/api/element_results.hpp"
 #include "elements/svq_beam2d/svq_beam2d.hpp"
 #include "output_test_support.hpp"
 

@@ -1,5 +1,5 @@
 // Exports an ABI record with a version no host has.
-#include "core/plugin_api.hpp"
+#include "core/plugin/plugin_api.hpp"
 
 namespace {
 void register_bad_abi(strand::Registrar&) {}

@@ -1,5 +1,5 @@
 // Right ABI version, wrong build signature (as if built with another standard library).
-#include "core/plugin_api.hpp"
+#include "core/plugin/plugin_api.hpp"
 
 namespace {
 void register_bad_signature(strand::Registrar&) {}

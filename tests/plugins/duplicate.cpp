@@ -1,5 +1,5 @@
 // Registers a function type whose name the good test plugin already uses.
-#include "core/plugin_api.hpp"
+#include "core/plugin/plugin_api.hpp"
 
 namespace {
 class AlsoTwo final : public strand::TimeFunction {

@@ -1,5 +1,5 @@
 // A well-formed test plugin: one function type.
-#include "core/plugin_api.hpp"
+#include "core/plugin/plugin_api.hpp"
 
 namespace {
 class Two final : public strand::TimeFunction {

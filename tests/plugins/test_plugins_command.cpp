@@ -12,8 +12,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "core/plugin_api.hpp"
-#include "core/registry.hpp"
+#include "core/plugin/plugin_api.hpp"
+#include "core/plugin/registry.hpp"
 #include "test_support.hpp"
 
 namespace strand {

@@ -1,7 +1,7 @@
 // Registers one type, then throws: nothing may enter the registry.
 #include <stdexcept>
 
-#include "core/plugin_api.hpp"
+#include "core/plugin/plugin_api.hpp"
 
 namespace {
 void register_throwing(strand::Registrar& r) {

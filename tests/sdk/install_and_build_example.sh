@@ -33,7 +33,7 @@ fail() { printf 'FAIL: %s\n' "$*" >&2; exit 1; }
 step "install $main_build into $prefix"
 cmake --install "$main_build" --prefix "$prefix" >"$work/install.log"
 for f in bin/strand lib/libstrand_core.so lib/libstrand_testing.a lib/strand/plugins/strand_plugin_svq_beam2d.so \
-         include/strand/core/element.hpp include/strand/core/linalg/linear_solver.hpp include/strand/sdk/testing.hpp \
+         include/strand/core/api/element.hpp include/strand/core/api/equations.hpp include/strand/core/plugin/plugin_api.hpp include/strand/sdk/testing.hpp \
          lib/cmake/strand/strandConfig.cmake lib/cmake/strand/strandConfigVersion.cmake lib/cmake/strand/strandTargets.cmake; do
   [[ -e $prefix/$f ]] || fail "not installed: $f"
 done

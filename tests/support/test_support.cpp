@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/plugin_loader.hpp"
+#include "core/plugin/plugin_loader.hpp"
 
 namespace strand::test {
 

@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <string>
 
-#include "core/registry.hpp"
-#include "core/scenario.hpp"
+#include "core/plugin/registry.hpp"
+#include "core/scenario/scenario.hpp"
 #include "test_paths.hpp"
 
 namespace strand::test {

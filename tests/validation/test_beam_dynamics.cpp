@@ -16,7 +16,7 @@
 #include <fstream>
 #include <numbers>
 
-#include "core/run_driver.hpp"
+#include "core/run/run_driver.hpp"
 #include "test_support.hpp"
 
 namespace strand {

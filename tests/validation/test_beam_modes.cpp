@@ -21,7 +21,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
-#include "core/modal_analysis.hpp"
+#include "core/analysis/modal_analysis.hpp"
 #include "test_support.hpp"
 
 namespace strand {

@@ -21,8 +21,8 @@
 
 #include <Eigen/Geometry>
 
-#include "core/run_driver.hpp"
-#include "core/system.hpp"
+#include "core/run/run_driver.hpp"
+#include "core/assembly/system.hpp"
 #include "test_support.hpp"
 
 namespace strand {

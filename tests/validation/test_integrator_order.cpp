@@ -24,7 +24,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include "core/run_driver.hpp"
+#include "core/run/run_driver.hpp"
 #include "test_support.hpp"
 
 namespace strand {

@@ -9,7 +9,7 @@
 #include <numbers>
 
 #include "core/linalg/banded_lu_solver.hpp"
-#include "core/run_driver.hpp"
+#include "core/run/run_driver.hpp"
 #include "test_support.hpp"
 
 namespace strand {

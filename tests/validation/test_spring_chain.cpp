@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/run_driver.hpp"
+#include "core/run/run_driver.hpp"
 #include "test_support.hpp"
 
 namespace strand {

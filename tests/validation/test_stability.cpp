@@ -12,9 +12,9 @@
 #include <sstream>
 #include <utility>
 
-#include "core/modal_analysis.hpp"
-#include "core/run_driver.hpp"
-#include "core/stability.hpp"
+#include "core/analysis/modal_analysis.hpp"
+#include "core/run/run_driver.hpp"
+#include "core/analysis/stability.hpp"
 #include "test_support.hpp"
 
 namespace strand {

@@ -6,7 +6,7 @@
 // message and last_residuals, probes.csv holding every accepted step up to the failure.
 // In process: a failed step leaves the state, and what each integrator keeps between steps
 // ((F − P)_n of hht, the auxiliary acceleration of generalized_alpha), as they were. And the
-// error control of core/step_control.hpp (not wired into the driver yet): its local error
+// error control of core/run/step_control.hpp (not wired into the driver yet): its local error
 // estimate against the true local error, and a driver-like adaptive loop whose rejected steps
 // are redone from the state before.
 #include <gtest/gtest.h>
@@ -19,8 +19,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "core/run_driver.hpp"
-#include "core/step_control.hpp"
+#include "core/run/run_driver.hpp"
+#include "core/run/step_control.hpp"
 #include "test_support.hpp"
 
 namespace strand {
@@ -244,7 +244,7 @@ INSTANTIATE_TEST_SUITE_P(Integrators, RetryConsistency,
                          retry_case_name);
 
 // ---------------------------------------------------------------------------------------
-// Error-controlled stepping (core/step_control.hpp, not wired into the driver yet).
+// Error-controlled stepping (core/run/step_control.hpp, not wired into the driver yet).
 
 std::string oscillator(const std::string& integrator) {
   return "format_version: 1\n"

@@ -12,7 +12,7 @@
 #include "controllers/paths/rest_to_rest_cubic.hpp"
 #include "controllers/paths/rest_to_rest_cycloidal.hpp"
 #include "controllers/paths/rest_to_rest_quintic.hpp"
-#include "core/error.hpp"
+#include "core/api/error.hpp"
 
 namespace strand::paths {
 namespace {

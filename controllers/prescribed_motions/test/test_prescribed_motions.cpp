@@ -9,7 +9,7 @@
 
 #include "controllers/prescribed_motions/hub_frame.hpp"
 #include "controllers/prescribed_motions/spin_up.hpp"
-#include "core/error.hpp"
+#include "core/api/error.hpp"
 
 namespace strand::prescribed_motions {
 namespace {

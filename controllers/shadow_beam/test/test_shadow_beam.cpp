@@ -16,7 +16,7 @@
 
 #include "controllers/paths/rest_to_rest_quintic.hpp"
 #include "controllers/shadow_beam/shadow_beam.hpp"
-#include "core/error.hpp"
+#include "core/api/error.hpp"
 
 // Counting global allocator, to check that evaluate() does not allocate. Kept out of line
 // so that the compiler does not pair the inlined malloc/free with the standard new/delete.

@@ -9,8 +9,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "core/error.hpp"
-#include "core/system.hpp"
+#include "core/api/error.hpp"
+#include "core/assembly/system.hpp"
 #include "test_support.hpp"
 
 namespace strand {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/build_context.hpp"
+#include "core/api/build_context.hpp"
 
 namespace example {
 

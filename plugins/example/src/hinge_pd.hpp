@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "core/controller.hpp"
-#include "core/registry.hpp"
-#include "core/time_function.hpp"
+#include "core/api/controller.hpp"
+#include "core/plugin/registry.hpp"
+#include "core/api/time_function.hpp"
 
 namespace example {
 

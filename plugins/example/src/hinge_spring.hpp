@@ -7,8 +7,8 @@
 // acting +M on node 2 and −M on node 1 (P = M [−1, 1]; M a + P = F). Massless.
 #include <span>
 
-#include "core/element.hpp"
-#include "core/registry.hpp"
+#include "core/api/element.hpp"
+#include "core/plugin/registry.hpp"
 
 namespace example {
 

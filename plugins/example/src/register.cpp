@@ -1,5 +1,5 @@
 // The plugin's one registration entry point: the types it adds to strand's registry.
-#include "core/plugin_api.hpp"
+#include "core/plugin/plugin_api.hpp"
 #include "hinge_pd.hpp"
 #include "hinge_spring.hpp"
 

@@ -2,7 +2,7 @@
 // both types under the plugin's name and version.
 #include <gtest/gtest.h>
 
-#include "core/plugin_loader.hpp"
+#include "core/plugin/plugin_loader.hpp"
 
 namespace {
 

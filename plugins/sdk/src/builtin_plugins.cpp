@@ -3,8 +3,8 @@
 
 #include <string_view>
 
-#include "core/error.hpp"
-#include "core/plugin_loader.hpp"
+#include "core/api/error.hpp"
+#include "core/plugin/plugin_loader.hpp"
 #include "sdk/testing.hpp"
 
 namespace strand::sdk {

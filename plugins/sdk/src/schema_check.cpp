@@ -7,6 +7,8 @@
 #include "problems.hpp"
 #include "sdk/testing.hpp"
 
+#include "core/scenario/scenario_document.hpp"
+
 namespace strand::sdk {
 
 namespace {

@@ -19,11 +19,10 @@
 #include <utility>
 #include <vector>
 
-#include "core/controller.hpp"
-#include "core/element.hpp"
-#include "core/params.hpp"
-#include "core/registry.hpp"
-#include "core/scenario_document.hpp"
+#include "core/api/controller.hpp"
+#include "core/api/element.hpp"
+#include "core/api/params.hpp"
+#include "core/plugin/registry.hpp"
 
 namespace strand::sdk {
 

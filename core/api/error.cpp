@@ -1,0 +1,7 @@
+#include "core/api/error.hpp"
+
+namespace strand {
+
+Error::~Error() = default;
+
+}  // namespace strand

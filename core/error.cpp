@@ -1,7 +1,0 @@
-#include "core/error.hpp"
-
-namespace strand {
-
-Error::~Error() = default;
-
-}  // namespace strand
