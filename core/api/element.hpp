@@ -6,6 +6,14 @@
 
 namespace strand {
 
+/// Where an element records that it cannot evaluate a state (a length gone through zero, a
+/// material law outside its range). Expected numerical failure is a status: the host treats
+/// the state like one whose residual is infinite (a line search backs off from it, a step
+/// that ends there is cut), never as a NaN in the equations.
+struct Refusal {
+  const char* reason = nullptr;  ///< why, when refused: a string that outlives the call (a literal)
+};
+
 /// Buffers for one element evaluation. n = nodes × DOFs per node, in node-major order
 /// (all DOFs of node 0, then node 1, ...), DOFs in the order the element type declares.
 struct ElementEvaluation {
@@ -15,6 +23,12 @@ struct ElementEvaluation {
   std::span<double> k;        ///< out: ∂P/∂d, column-major n×n; empty when not wanted
   std::span<double> c;        ///< out: ∂P/∂v, column-major n×n; empty when not wanted
                               ///< or when the element is not velocity dependent
+  Refusal* refusal = nullptr;  ///< the host's record of a refusal (see refuse())
+
+  /// Refuses the state: p, k and c may then hold anything. reason must outlive the call.
+  void refuse(const char* reason) const {
+    if (refusal != nullptr) refusal->reason = reason;
+  }
 };
 
 class Element {
@@ -22,7 +36,8 @@ class Element {
   virtual ~Element() = default;
   /// Writes every entry of the constant mass matrix (column-major n×n).
   virtual void mass(std::span<double> m) const = 0;
-  /// Fills p and, when requested, the exact tangents k and c (every entry written).
+  /// Fills p and, when requested, the exact tangents k and c (every entry written); or, for a
+  /// state the element cannot evaluate, calls e.refuse(reason).
   virtual void evaluate(const ElementEvaluation& e) const = 0;
   /// True when P depends on the velocities (dampers); the host then asks for c.
   virtual bool velocity_dependent() const { return false; }

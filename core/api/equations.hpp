@@ -35,6 +35,11 @@ class Equations {
   /// one pass). With coefficients, also assembles the Newton matrix for factorize().
   virtual void evaluate(double t, const Vector& d, const Vector& v, Vector& force,
                         const MatrixCoefficients* coefficients = nullptr, const Vector* accelerations = nullptr) = 0;
+  /// Why the last evaluate() could not evaluate its state — which element refused it and
+  /// the element's reason (core/api/element.hpp, Refusal) — or empty when it could. force and
+  /// the Newton matrix are then meaningless: a Newton iteration treats the state as one of
+  /// infinite residual.
+  virtual std::string_view refusal() const = 0;
   /// r −= M a.
   virtual void subtract_mass_times(const Vector& a, Vector& r) const = 0;
 

@@ -10,6 +10,7 @@
 
 #include "core/assembly/assembler.hpp"
 #include "core/assembly/band_assembly.hpp"
+#include "core/assembly/energies.hpp"
 #include "core/api/conserving_element.hpp"
 #include "core/api/equations.hpp"
 #include "core/linalg/linear_solver.hpp"
@@ -60,6 +61,7 @@ class System final : public Equations {
   /// from the predictor's by the step's increment (the yardsticks are orders of magnitude).
   void hold_force_roundoff(bool hold) override { roundoff_held_ = hold; }
   double reference_extent() const override;
+  std::string_view refusal() const override { return refusal_; }
 
   /// The Newton matrix of the last evaluate() with coefficients. When the System assembles
   /// straight into the banded solver's band (assembles_in_band()), this is a copy of the band
@@ -125,10 +127,7 @@ class System final : public Equations {
   double kinetic_energy(double t, const Vector& v) override;
   /// Stored energy Σ W_e(d) of the elements (ConservingElement::strain_energy).
   double strain_energy(double t, const Vector& d) override;
-  struct Momenta {
-    Eigen::Vector2d linear = Eigen::Vector2d::Zero();  ///< (Σ (M v) over ux, Σ (M v) over uy)
-    double angular = 0.0;  ///< about the origin: Σ_nodes x × (M v)_(ux, uy) + Σ (M v)_rz, x = X + u
-  };
+  using Momenta = strand::Momenta;
   Momenta momenta(double t, const Vector& d, const Vector& v);
 
   /// Signals of force provider c at a state (out sized to its signal_names()).
@@ -145,12 +144,17 @@ class System final : public Equations {
   void restore_solver_state(std::span<const double> state);
 
  private:
+  // Below this many elements in a set, one thread assembles it (a parallel region costs a few µs).
+  static constexpr std::size_t kParallelMinElements = 2048;
   struct ElementScratch {
     std::vector<double> d, v, p, k, c, m;
     std::vector<int> eq;        // the element's equations (-1: fixed), looked up once per element
     std::vector<double> d_end;  // d1 of an energy–momentum step
     std::vector<double> row_sums;  // add_stiffness_magnitude's
     BandAssembly::ColumnCursor columns;  // band assembly on threads: the block's own columns
+    Refusal refusal;                     // what the element just evaluated said
+    std::ptrdiff_t refused = -1;         // the first element of this evaluate() that refused, or −1
+    const char* refused_reason = nullptr;
   };
   struct ForceScratch {
     std::vector<int> acts_eq, senses_eq;
@@ -180,7 +184,10 @@ class System final : public Equations {
   void set_step_motions(double t0, double t1);
   /// Every DOF's value (derivative 0) or rate (1) at the current time, fixed DOFs zero.
   void all_dof_values(const Vector& eq_values, int derivative, Vector& out) const;
-  void build_full_mass();
+  /// Forgets the elements' refusals of the last evaluate(); after one, describes the first
+  /// refusal, if any (the lowest element of the first set, whatever the threads), in refusal_.
+  void clear_refusals();
+  void describe_refusal();
   /// Whether some element set is assembled on several threads.
   bool assembles_in_parallel() const;
   void begin_block_columns(std::size_t s, int block, bool start, BandAssembly::ColumnCursor& x) const;
@@ -227,6 +234,7 @@ class System final : public Equations {
   bool measure_roundoff_ = false;  // this evaluate() sums the yardstick (coefficients, not held)
   bool measure_magnitude_ = true;  // this evaluate() sums force_magnitude_ (not held)
   std::vector<double> norm_chunks_;  // norm()'s partial sums, sized on first use
+  std::string refusal_;  // refusal(): empty when every element evaluated the last state
   // Per element set: the length scale of each local DOF per element (element size for
   // translations, 1 for rotations), for the round-off yardstick.
   std::vector<std::vector<double>> element_size_;   // per set, per element
@@ -237,12 +245,9 @@ class System final : public Equations {
   std::vector<std::vector<const ConservingElement*>> conserving_;  // per set, per element
   Vector d_mid_, v_mid_;
   std::vector<char> rotation_equation_;  // per equation: its DOF is a rotation (rz)
-  // Output of energies and momenta: the mass matrix over every DOF, which axis a DOF is
-  // (0 ux, 1 uy, 2 rz, −1 other), work vectors over every DOF.
-  SparseMatrix full_mass_;
-  std::vector<int> dof_axis_;
-  Vector all_d_, all_v_, all_momentum_;
-  bool full_mass_built_ = false;
+  // Energies and momenta for output, and their work vectors over every DOF.
+  Energies energies_;
+  Vector all_d_, all_v_;
 };
 
 }  // namespace strand

@@ -13,11 +13,11 @@
 // and the correction are the caller's vectors, sized in start().
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "core/api/integrator.hpp"
 #include "core/api/integrator.hpp"
 
 namespace strand::alpha_family {
@@ -53,6 +53,14 @@ inline std::string residual_history(const std::vector<double>& norms) {
   return s.str();
 }
 
+/// Why an iteration met a residual that is not finite: an element's refusal of the state
+/// (Equations::refusal), or NaN / infinity in the forces.
+inline std::string nonfinite_residual_message(const Equations& equations, const std::vector<double>& norms) {
+  const std::string_view refusal = equations.refusal();
+  return (refusal.empty() ? std::string("the residual became NaN or infinite") : std::string(refusal)) +
+         " (||R||: " + residual_history(norms) + ")";
+}
+
 /// Whether the next residual is expected below the convergence threshold, from the last two:
 /// quadratic convergence, ||R(i+1)|| ≈ C ||R(i)||² with C = ||R(i)|| / ||R(i−1)||², predicts
 /// ||R(i)||³ / ||R(i−1)||², and it must lie a factor kPredictionMargin below the threshold.
@@ -76,7 +84,13 @@ inline bool predicts_convergence(double previous, double current, double thresho
 /// On return the last residual() call was at the final iterate (converged or not).
 template <class Residual, class Move>
 StepReport solve_newton(Equations& equations, const NewtonSettings& s, const Vector& r, Vector& correction,
-                        Residual&& residual, Move&& move) {
+                        Residual&& evaluate_residual, Move&& move) {
+  // A state an element refuses (Equations::refusal) counts as one of infinite residual: the
+  // line search backs off from it, and a step that ends there fails with the element's reason.
+  const auto residual = [&](bool tangent) {
+    const double norm = evaluate_residual(tangent);
+    return equations.refusal().empty() ? norm : std::numeric_limits<double>::infinity();
+  };
   StepReport report;
   report.residual_norms.reserve(static_cast<std::size_t>(s.max_iterations) + 1);
   double norm = residual(true);  // measures the round-off yardstick, held for the step's iterates
@@ -91,7 +105,7 @@ StepReport solve_newton(Equations& equations, const NewtonSettings& s, const Vec
   } held(equations);
   for (int i = 0;; ++i) {
     if (!std::isfinite(norm)) {
-      report.message = "the residual became NaN or infinite (||R||: " + residual_history(report.residual_norms) + ")";
+      report.message = nonfinite_residual_message(equations, report.residual_norms);
       return report;
     }
     const double first = report.residual_norms.front();

@@ -11,7 +11,6 @@
 // systems, to the Newton tolerance. Every element must implement ConservingElement
 // (core/api/conserving_element.hpp). See README.md.
 #include "core/api/integrator.hpp"
-#include "core/api/integrator.hpp"
 
 namespace strand::energy_momentum {
 

@@ -27,7 +27,6 @@
 //
 // Consistent start: a_0 (and ẍ_0) from M a_0 = (F − P)(0, d_0, v_0). See README.md.
 #include "core/api/integrator.hpp"
-#include "core/api/integrator.hpp"
 #include "integrators/common/newton_on_accelerations.hpp"
 
 namespace strand::generalized_alpha {

@@ -12,7 +12,6 @@
 // evaluated at t_{n+1} and at t_n, so (1 + α) F_{n+1} − α F_n is HHT's load at t_{n+1+α}.
 // See README.md.
 #include "core/api/integrator.hpp"
-#include "core/api/integrator.hpp"
 #include "integrators/common/newton_on_accelerations.hpp"
 
 namespace strand::hht {

@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "core/api/integrator.hpp"
-#include "core/api/integrator.hpp"
 #include "integrators/common/newton_on_accelerations.hpp"
 
 namespace strand::newmark {

@@ -1,6 +1,7 @@
 #include "integrators/static/static_solver.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "integrators/common/newton_on_accelerations.hpp"
 
@@ -28,7 +29,8 @@ StepReport StaticIntegrator::start(Equations& equations, State& state) {
 
 double StaticIntegrator::residual(Equations& equations, double t, bool with_tangent) {
   equations.evaluate(t, d_, zero_, r_, with_tangent ? &kStiffnessOnly : nullptr);
-  return r_.norm();
+  // A state an element refuses counts as one of infinite residual (as in solve_newton).
+  return equations.refusal().empty() ? r_.norm() : std::numeric_limits<double>::infinity();
 }
 
 bool StaticIntegrator::trial_accepted(Equations& equations, double trial_norm, double norm, double correction_norm) {
@@ -71,7 +73,7 @@ StepReport StaticIntegrator::step(Equations& equations, State& state, double dt)
   bool negligible_update = false;
   for (;;) {
     if (!std::isfinite(norm)) {
-      report.message = "the residual became NaN or infinite (||R||: " + alpha_family::residual_history(report.residual_norms) + ")";
+      report.message = alpha_family::nonfinite_residual_message(equations, report.residual_norms);
       return report;
     }
     // ||R(i)|| <= tol·||R(0)|| after at least one update (or R(0) = 0), R at round-off

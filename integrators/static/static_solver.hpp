@@ -11,7 +11,6 @@
 // fails in half and grows it back, which is the globalization by default. Velocities and
 // accelerations are zero throughout. See README.md.
 #include "core/api/integrator.hpp"
-#include "core/api/integrator.hpp"
 
 namespace strand::static_solver {
 
