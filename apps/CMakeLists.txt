@@ -2,6 +2,7 @@ add_executable(strand strand/main.cpp strand/scenario_commands.cpp strand/plugin
   strand/modes_command.cpp strand/stability_command.cpp
   strand/sweep_command.cpp strand/bench_command.cpp)
 target_link_libraries(strand PRIVATE strand::core CLI11::CLI11 strand_warnings)
+target_compile_definitions(strand PRIVATE STRAND_VERSION="${PROJECT_VERSION}")  # strand --version
 set_target_properties(strand PROPERTIES BUILD_RPATH "$ORIGIN/../lib" INSTALL_RPATH "$ORIGIN/../lib")
 # The built-in plugins are loaded at run time, never linked: build them with the program.
 add_dependencies(strand strand_all_plugins)

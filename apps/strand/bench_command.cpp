@@ -5,15 +5,17 @@
 #include <sys/resource.h>
 #include <time.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
-#include "apps/strand/commands.hpp"
+#include "apps/strand/command.hpp"
 #include "core/api/error.hpp"
 #include "core/plugin/plugin_loader.hpp"
 #include "core/run/run_driver.hpp"
@@ -26,6 +28,18 @@ namespace strand::cli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+/// strand bench newton: the size of the beam, its support, the run and what to print.
+struct BenchNewtonOptions {
+  int elements = 0;
+  int steps = 0;
+  std::string support = "clamped";     ///< clamped (ux, uy, rz fixed at the root) or hinged (ux, uy)
+  std::vector<std::string> overrides;  ///< --set KEY=VALUE on the generated scenario
+  bool json = false;                   ///< one JSON object instead of a line
+  bool print_scenario = false;         ///< print the generated YAML and stop
+  std::string out_dir;                 ///< write probes.csv and run.json here ("" for none)
+  bool force = false;
+};
 
 // The beam and its load. Δt = 0.01 is the axial wave's transit time of one element
 // (sqrt(E/ρ) = 100), so the step's matrix M + βΔt²K is mass-dominated at every N.
@@ -66,8 +80,7 @@ int free_dofs(const Model& model) {
   return count;
 }
 
-}  // namespace
-
+/// The scenario YAML that bench newton runs (before its --set).
 std::string bench_newton_scenario(const BenchNewtonOptions& o) {
   // The slewing note's beam (apps/scenarios/slewing/open_loop.yaml): E = 10 000, G = 12 000,
   // A = 1, I = 1/10, ρ = 1, element length 1 (L = 10 at ten elements); the length grows with
@@ -104,6 +117,7 @@ std::string bench_newton_scenario(const BenchNewtonOptions& o) {
   return y.str();
 }
 
+/// kRunFailed (with the JSON still printed) when the run stops early.
 int bench_newton_command(const BenchNewtonOptions& o) {
   const auto started = Clock::now();
   const long long baseline_rss = current_rss_bytes();
@@ -211,6 +225,33 @@ int bench_newton_command(const BenchNewtonOptions& o) {
     return kRunFailed;
   }
   return kOk;
+}
+
+}  // namespace
+
+// `strand bench` holds its benchmarks as subcommands of its own; `newton` is the one.
+CommandAction setup_bench(CLI::App& command) {
+  command.require_subcommand(1);
+  auto o = std::make_shared<BenchNewtonOptions>();
+  CLI::App* newton = command.add_subcommand(
+      "newton", "Newmark-Newton on a clamped SVQ beam of N elements under a harmonic tip force, built in memory");
+  newton->add_option("--elements", o->elements, "number of beam elements N (DOFs: 3N clamped)")
+      ->required()
+      ->check(CLI::Range(1, 10000000));
+  newton->add_option("--steps", o->steps, "number of time steps S (dt = 0.01)")
+      ->required()
+      ->check(CLI::Range(1, 1000000000));
+  newton->add_option("--support", o->support, "root support: clamped or hinged")
+      ->check(CLI::IsMember({"clamped", "hinged"}))
+      ->capture_default_str();
+  newton->add_option("--set", o->overrides,
+                     "override a value of the generated scenario: KEY=VALUE (repeatable; run.solver=klu, ...)");
+  newton->add_flag("--json", o->json, "print one JSON object");
+  newton->add_flag("--print-scenario", o->print_scenario, "print the generated scenario YAML and stop");
+  newton->add_option("--out", o->out_dir, "also write probes.csv and run.json to this folder");
+  newton->add_flag("--force", o->force, "--out: overwrite a folder that already holds results");
+  // require_subcommand(1): `strand bench` parses only with `newton` given.
+  return [newton, o] { return *newton ? bench_newton_command(*o) : kInternal; };
 }
 
 }  // namespace strand::cli

@@ -1,13 +1,16 @@
 // strand modes: natural frequencies and mode shapes of the scenario linearized about its
 // initial state, with the scenario's modal_checks: compared.
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
-#include "apps/strand/commands.hpp"
+#include "apps/strand/command.hpp"
 #include "core/api/error.hpp"
 #include "core/analysis/modal_analysis.hpp"
 #include "core/plugin/plugin_loader.hpp"
@@ -17,6 +20,15 @@
 namespace strand::cli {
 
 namespace {
+
+/// strand modes: what to compute and where to write it.
+struct ModesOptions {
+  int count = 10;               ///< modes of smallest |ω| (more when modal_checks ask for them)
+  std::string method = "auto";  ///< auto, dense, spectra
+  std::optional<double> shift;  ///< σ for the Spectra path (default: see ModalOptions)
+  bool json = false;            ///< print a JSON object instead of the table
+  std::string out_dir;          ///< write modes.csv and mode_shapes.csv here ("" for none)
+};
 
 /// Enough modes for the requested count and for every modal check.
 int modes_needed(const ModesOptions& options, const Scenario& scenario) {
@@ -148,8 +160,7 @@ void write_mode_shapes_csv(const std::filesystem::path& path, const ModalResult&
   }
 }
 
-}  // namespace
-
+/// Exit code kChecksFailed when a modal_checks: entry fails.
 int modes_command(const ScenarioArgs& args, const ModesOptions& options) {
   Registry registry;  // declared first: outlives every object its plugins made
   Scenario scenario = load_scenario(args, registry);
@@ -184,6 +195,25 @@ int modes_command(const ScenarioArgs& args, const ModesOptions& options) {
       std::cerr << "error: " << args.file << ": " << format_modal_check(c) << "\n";
     }
   return passed ? kOk : kChecksFailed;
+}
+
+}  // namespace
+
+CommandAction setup_modes(CLI::App& command) {
+  auto args = std::make_shared<ScenarioArgs>();
+  auto o = std::make_shared<ModesOptions>();
+  add_scenario_options(command, *args);
+  command.add_option("--count", o->count, "number of modes (smallest |omega|)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command.add_option("--method", o->method,
+                     "eigensolver: dense (all modes), spectra (shift-invert), auto (dense up to 600 equations)")
+      ->check(CLI::IsMember({"auto", "dense", "spectra"}))
+      ->capture_default_str();
+  command.add_option("--shift", o->shift, "spectra: shift sigma in omega^2 units (default: just below 0)");
+  command.add_flag("--json", o->json, "print a JSON object instead of the table");
+  command.add_option("--out", o->out_dir, "write modes.csv and mode_shapes.csv to this folder");
+  return [args, o] { return modes_command(*args, *o); };
 }
 
 }  // namespace strand::cli

@@ -1,6 +1,7 @@
 // strand plot: probes (or any CSV with a header row) to a PNG line plot, drawn by gnuplot;
 // for tables such as sweep.csv also rows filtered (--where), one line per value of a column
 // (--series) or a heat map (--map X Y Z, with named classes for Z by --zclasses).
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -8,9 +9,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
-#include "apps/strand/commands.hpp"
+#include "apps/strand/command.hpp"
 #include "core/api/error.hpp"
 
 namespace strand::cli {
@@ -18,6 +20,25 @@ namespace strand::cli {
 namespace {
 
 namespace fs = std::filesystem;
+
+/// strand plot: the inputs, the columns and how the PNG looks.
+struct PlotArgs {
+  std::vector<std::string> inputs;  ///< run folders (probes.csv) or CSV files
+  std::string x = "t";
+  std::vector<std::string> y;
+  std::vector<std::string> labels;  ///< one per input
+  std::string output;
+  std::string title, xlabel, ylabel;
+  int width = 900, height = 500;
+  bool points = false;
+  bool quiet = false;
+  // Table plots (sweep.csv): rows filtered, one line per value of a column, or a heat map.
+  std::vector<std::string> where;  ///< COLUMN=TEXT: keep the rows whose COLUMN reads TEXT
+  std::string series;              ///< one line per distinct value of this column
+  std::vector<std::string> map;    ///< X Y Z: a heat map of Z over the (X, Y) grid
+  std::string zlabel;              ///< colour-bar label (default: Z)
+  std::string zclasses;            ///< "VALUE=LABEL[:COLOUR],...": Z as named classes
+};
 
 // The CSV file of an input: a run folder (its probes.csv) or a CSV file.
 fs::path csv_of(const std::string& input) {
@@ -218,8 +239,6 @@ int run_gnuplot(const std::string& text, const PlotArgs& a) {
   return kOk;
 }
 
-}  // namespace
-
 int plot_command(const PlotArgs& a) {
   if (a.inputs.empty()) throw Error("strand plot: give at least one run folder or CSV file");
   const bool table_plot = !a.map.empty() || !a.series.empty() || !a.where.empty();
@@ -260,6 +279,32 @@ int plot_command(const PlotArgs& a) {
   }
   script << "\n";
   return run_gnuplot(script.str(), a);
+}
+
+}  // namespace
+
+CommandAction setup_plot(CLI::App& command) {
+  auto o = std::make_shared<PlotArgs>();
+  command.add_option("inputs", o->inputs, "run folders or CSV files")->required();
+  command.add_option("--x", o->x, "column for the x axis")->capture_default_str();
+  command.add_option("--y", o->y, "column to plot (repeatable; not with --map)");
+  command.add_option("--label", o->labels, "legend label per input (repeatable)");
+  command.add_option("-o,--output", o->output, "PNG file to write")->required();
+  command.add_option("--title", o->title, "plot title");
+  command.add_option("--xlabel", o->xlabel, "x axis label");
+  command.add_option("--ylabel", o->ylabel, "y axis label");
+  command.add_option("--width", o->width, "width in pixels")->capture_default_str();
+  command.add_option("--height", o->height, "height in pixels")->capture_default_str();
+  command.add_flag("--points", o->points, "mark the samples");
+  command.add_flag("--quiet", o->quiet, "print nothing but errors");
+  command.add_option("--where", o->where, "keep only the rows whose COLUMN reads TEXT: COLUMN=TEXT (repeatable)");
+  command.add_option("--series", o->series, "one line per distinct value of this column (one input)");
+  command.add_option("--map", o->map, "X Y Z: a heat map of column Z over the grid of columns X and Y")->expected(3);
+  command.add_option("--zlabel", o->zlabel, "--map: colour-bar label");
+  command.add_option("--zclasses", o->zclasses,
+                     "--map: Z holds classes, named and coloured: VALUE=LABEL[:COLOUR],... e.g. "
+                     "'0=unstable:red,1=stable:green'");
+  return [o] { return plot_command(*o); };
 }
 
 }  // namespace strand::cli

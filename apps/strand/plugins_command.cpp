@@ -1,8 +1,10 @@
-// strand plugins [--json]: every registered type with its parameter schema.
+// strand plugins [--json | --markdown]: every registered type with its parameter schema.
+#include <CLI/CLI.hpp>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
-#include "apps/strand/commands.hpp"
+#include "apps/strand/command.hpp"
 #include "core/plugin/plugin_loader.hpp"
 #include "core/plugin/registry.hpp"
 
@@ -50,8 +52,6 @@ void add_kind(nlohmann::json& out, const char* kind, const Registry::Table<T>& t
     out.push_back(t);
   }
 }
-
-}  // namespace
 
 // The scenario reference (docs/scenario-reference.md), generated from the schemas.
 void print_markdown(const nlohmann::json& types) {
@@ -117,6 +117,21 @@ int plugins_command(bool json, bool markdown) {
   }
   for (const auto& p : registry.load_problems) std::cerr << "warning: " << p << "\n";
   return kOk;
+}
+
+/// strand plugins: the output format (the plain list when neither is given).
+struct PluginsOptions {
+  bool json = false;
+  bool markdown = false;
+};
+
+}  // namespace
+
+CommandAction setup_plugins(CLI::App& command) {
+  auto o = std::make_shared<PluginsOptions>();
+  command.add_flag("--json", o->json, "machine-readable output");
+  command.add_flag("--markdown", o->markdown, "the scenario reference (docs/scenario-reference.md)");
+  return [o] { return plugins_command(o->json, o->markdown); };
 }
 
 }  // namespace strand::cli

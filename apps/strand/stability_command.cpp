@@ -1,13 +1,15 @@
 // strand stability: the closed loop linearized about the maneuver's final rest state (or the
 // initial state), its eigenvalues and the stable/unstable verdict, with and without a
 // frequency cut-off.
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "apps/strand/commands.hpp"
+#include "apps/strand/command.hpp"
 #include "core/api/error.hpp"
 #include "core/plugin/plugin_loader.hpp"
 #include "core/scenario/scenario.hpp"
@@ -17,6 +19,13 @@
 namespace strand::cli {
 
 namespace {
+
+/// strand stability: where to linearize and the frequency cut-off.
+struct StabilityCommandOptions {
+  std::string about = "rest";  ///< rest (the maneuver's final rest state) or initial
+  std::string cutoff;          ///< ω_c, "nyquist" (π/Δt) or "" / "none"
+  bool json = false;
+};
 
 std::string number(double x, int precision = 6) {
   std::ostringstream o;
@@ -125,8 +134,6 @@ nlohmann::json result_json(const ScenarioArgs& args, const StabilityResult& r, c
   return j;
 }
 
-}  // namespace
-
 int stability_command(const ScenarioArgs& args, const StabilityCommandOptions& options) {
   Registry registry;  // declared first: outlives every object its plugins made
   Scenario scenario = load_scenario(args, registry);
@@ -139,6 +146,24 @@ int stability_command(const ScenarioArgs& args, const StabilityCommandOptions& o
   if (options.json) std::cout << result_json(args, r, point, stability).dump(2) << "\n";
   else print_text(args, r, point, stability);
   return kOk;
+}
+
+}  // namespace
+
+CommandAction setup_stability(CLI::App& command) {
+  auto args = std::make_shared<ScenarioArgs>();
+  auto o = std::make_shared<StabilityCommandOptions>();
+  add_scenario_options(command, *args);
+  command.add_option("--about", o->about,
+                     "rest: the final rest state of the maneuver (rotated rigidly to theta0(T), t > T); "
+                     "initial: the initial state")
+      ->check(CLI::IsMember({"rest", "initial"}))
+      ->capture_default_str();
+  command.add_option("--cutoff", o->cutoff,
+                     "also give the verdict for the modes with |lambda| <= OMEGA alone: a number, "
+                     "'nyquist' (pi/dt) or 'none'");
+  command.add_flag("--json", o->json, "print a JSON object instead of the table");
+  return [args, o] { return stability_command(*args, *o); };
 }
 
 }  // namespace strand::cli

@@ -3,16 +3,19 @@
 #include <malloc.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <thread>
 
-#include "apps/strand/commands.hpp"
+#include "apps/strand/command.hpp"
+#include "apps/strand/sweep_command.hpp"
 #include "apps/strand/sweep_output.hpp"
 #include "core/api/error.hpp"
 #include "core/run/interrupt.hpp"
@@ -201,8 +204,7 @@ void keep_freed_memory() {
   mallopt(M_MMAP_THRESHOLD, 32 << 20);  // the largest glibc accepts; larger blocks are mapped alone
 }
 
-}  // namespace
-
+/// kInterrupted when stopped by Ctrl-C (the finished rows are kept); failing points are rows.
 int sweep_command(const SweepCommandOptions& options) {
   if (options.grid.empty()) throw Error("strand sweep: give at least one --grid KEY=START:STOP:COUNT");
   keep_freed_memory();
@@ -218,6 +220,35 @@ int sweep_command(const SweepCommandOptions& options) {
   }
   refuse_mpi_job_without_mpi_flag();
   return threaded_sweep(options, definition, registry);
+}
+
+}  // namespace
+
+CommandAction setup_sweep(CLI::App& command) {
+  auto o = std::make_shared<SweepCommandOptions>();
+  add_scenario_options(command, o->scenario, "override a scenario value for every point: KEY=VALUE");
+  command.add_option("--grid", o->grid, "a grid axis KEY=START:STOP:COUNT (repeatable; the first varies slowest)")
+      ->required();
+  command.add_option("--out", o->out_dir, "output folder (sweep.csv, sweep.json)")->required();
+  command.add_option("--jobs", o->jobs, "threads (per process; default: every hardware thread, 1 with --mpi)")
+      ->check(CLI::NonNegativeNumber);
+  command.add_flag("--stability", o->stability, "the stability analysis alone, no time simulation");
+  CLI::Option* resume =
+      command.add_flag("--resume", o->resume, "complete an interrupted sweep: compute only the missing points");
+  command.add_flag("--force", o->force, "start again in a folder that already holds a sweep")->excludes(resume);
+  command.add_flag("--mpi", o->mpi, "share the points among the processes of mpirun; rank 0 writes");
+  command.add_option("--after", o->after, "max |v| after this time (default: the maneuver's end T)");
+  command.add_option("--blowup", o->blowup,
+                     "stop a run (a failed point) when |v| exceeds this (default: 1.5 x the model's size)")
+      ->check(CLI::PositiveNumber);
+  command.add_option("--growth-bound", o->growth_bound,
+                     "after T, stop a run (a failed point) when |v| exceeds this x its largest |v| up to T (0: off)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  command.add_option("--cutoff", o->cutoff,
+                     "stability verdict also for |lambda| <= OMEGA alone: a number, 'nyquist' (pi/dt) or 'none'");
+  command.add_flag("--quiet", o->quiet, "print nothing but errors (no progress line)");
+  return [o] { return sweep_command(*o); };
 }
 
 #ifndef STRAND_WITH_MPI

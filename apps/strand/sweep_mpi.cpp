@@ -16,7 +16,8 @@
 #include <thread>
 #include <unistd.h>
 
-#include "apps/strand/commands.hpp"
+#include "apps/strand/command.hpp"
+#include "apps/strand/sweep_command.hpp"
 #include "apps/strand/sweep_output.hpp"
 #include "core/api/error.hpp"
 #include "core/run/interrupt.hpp"

@@ -1,4 +1,4 @@
-// The strand command end to end: run, validate, plugins, --set, exit codes and messages.
+// The strand command end to end: run, validate, plugins, --set, --version, exit codes and messages.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 
+#include "core/plugin/plugin_api.hpp"
 #include "test_support.hpp"
 
 namespace strand {
@@ -156,6 +158,34 @@ TEST(Cli, ScenarioCannotLoadPluginsFromOutsideTheSearchPathUnlessAllowed) {
 
 TEST(Cli, UnknownSubcommandIsAnError) {
   EXPECT_NE(strand_cmd("frobnicate").code, 0);
+}
+
+TEST(Cli, VersionIsTheProjectVersionAndThePluginAbi) {
+  // The version project() gives in the top CMakeLists.txt, which the build passes to strand.
+  const std::string cmake = test::read_file(STRAND_SOURCE_DIR "/CMakeLists.txt");
+  std::smatch project;
+  ASSERT_TRUE(std::regex_search(cmake, project, std::regex(R"(project\(strand VERSION ([0-9.]+))")));
+  const Result r = strand_cmd("--version");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output, "strand " + project[1].str() + " (plugin ABI " + std::to_string(STRAND_ABI_VERSION) + ")\n");
+  // With a command after it, --version still only prints the version.
+  const Result with_command = strand_cmd("--version validate /nonexistent.yaml");
+  EXPECT_EQ(with_command.code, 0) << with_command.output;
+  EXPECT_EQ(with_command.output, r.output);
+}
+
+TEST(Cli, EveryCommandIsListedWithItsHelp) {
+  const Result r = strand_cmd("--help");
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* line : {"run", "validate", "plugins", "modes", "stability", "sweep", "plot", "bench", "--version"})
+    EXPECT_NE(r.output.find(line), std::string::npos) << line << " missing from:\n" << r.output;
+  EXPECT_NE(r.output.find("check a scenario without running it"), std::string::npos) << r.output;
+  // A command without its required options is bad input (2), naming the option.
+  const Result missing = strand_cmd("sweep " + kDemo + " --out /tmp/strand_cli_test_never");
+  EXPECT_EQ(missing.code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("--grid is required"), std::string::npos) << missing.output;
+  const Result bench = strand_cmd("bench");
+  EXPECT_EQ(bench.code, 2) << bench.output;
 }
 
 }  // namespace
