@@ -7,10 +7,8 @@ namespace strand::constraints {
 namespace {
 
 void register_constraints(Registrar& r) {
-  r.add(ConstraintType{"fixed", "DOFs of a node held at zero (eliminated)", fixed_schema(), apply_fixed});
-  r.add(ConstraintType{"prescribed", "one DOF moved along a given motion d(t) (eliminated; its rate and "
-                                     "acceleration enter the other equations)",
-                       prescribed_schema(), apply_prescribed});
+  r.add(fixed_type());
+  r.add(prescribed_type());
 }
 
 }  // namespace

@@ -3,35 +3,47 @@
 #include "controllers/paths/rest_to_rest_cubic.hpp"
 #include "controllers/paths/rest_to_rest_cycloidal.hpp"
 #include "controllers/paths/rest_to_rest_quintic.hpp"
+#include "core/api/param_binder.hpp"
 #include "core/plugin/plugin_api.hpp"
 
 namespace strand::paths {
 
 namespace {
 
-ParamSchema rest_to_rest_schema() {
-  ParamSchema s;
-  s.real("theta_start", "angle at rest before t_start [rad]").defaults_to(0.0);
-  s.real("theta_end", "angle at rest from t_end on [rad]");
-  s.real("t_start", "start of the maneuver").defaults_to(0.0);
-  s.real("t_end", "end of the maneuver (the slewing time T when t_start = 0)");
-  return s;
+struct RestToRestParams {
+  double theta_start = 0.0;
+  double theta_end = 0.0;
+  double t_start = 0.0;
+  double t_end = 0.0;
+};
+
+ParamBinder<RestToRestParams> rest_to_rest_params() {
+  using S = RestToRestParams;
+  ParamBinder<S> b;
+  b.real("theta_start", &S::theta_start, "angle at rest before t_start [rad]").defaults_to(0.0);
+  b.real("theta_end", &S::theta_end, "angle at rest from t_end on [rad]");
+  b.real("t_start", &S::t_start, "start of the maneuver").defaults_to(0.0);
+  b.real("t_end", &S::t_end, "end of the maneuver (the slewing time T when t_start = 0)");
+  return b;
 }
 
 template <class Path>
-std::unique_ptr<TimeFunction> make_path(const Params& p, BuildContext&) {
-  if (!(p.real("t_end") > p.real("t_start"))) throw p.error("t_end", "must be > t_start");
-  return std::make_unique<Path>(p.real("theta_start"), p.real("theta_end"), p.real("t_end"), p.real("t_start"));
+FunctionType path_type(std::string name, std::string doc) {
+  const ParamBinder<RestToRestParams> b = rest_to_rest_params();
+  return FunctionType{std::move(name), std::move(doc), b.schema(),
+                      [b](const Params& p, BuildContext&) -> std::unique_ptr<TimeFunction> {
+                        const RestToRestParams in = b.read(p);
+                        if (!(in.t_end > in.t_start)) throw p.error("t_end", "must be > t_start");
+                        return std::make_unique<Path>(in.theta_start, in.theta_end, in.t_end, in.t_start);
+                      }};
 }
 
 void register_paths(Registrar& r) {
-  r.add(FunctionType{"rest_to_rest_quintic",
-                     "quintic θ0(t) with zero rate and acceleration at both ends (slewing note Eqs. 5–9)",
-                     rest_to_rest_schema(), make_path<RestToRestQuintic>});
-  r.add(FunctionType{"rest_to_rest_cubic", "cubic θ0(t) with zero rate at both ends (acceleration jumps)",
-                     rest_to_rest_schema(), make_path<RestToRestCubic>});
-  r.add(FunctionType{"rest_to_rest_cycloidal", "cycloidal θ0(t) = θs + Δ(τ/T − sin(2πτ/T)/2π)",
-                     rest_to_rest_schema(), make_path<RestToRestCycloidal>});
+  r.add(path_type<RestToRestQuintic>(
+      "rest_to_rest_quintic", "quintic θ0(t) with zero rate and acceleration at both ends (slewing note Eqs. 5–9)"));
+  r.add(path_type<RestToRestCubic>("rest_to_rest_cubic",
+                                   "cubic θ0(t) with zero rate at both ends (acceleration jumps)"));
+  r.add(path_type<RestToRestCycloidal>("rest_to_rest_cycloidal", "cycloidal θ0(t) = θs + Δ(τ/T − sin(2πτ/T)/2π)"));
 }
 
 }  // namespace

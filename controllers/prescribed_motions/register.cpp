@@ -3,19 +3,26 @@
 
 #include "controllers/prescribed_motions/hub_frame.hpp"
 #include "controllers/prescribed_motions/spin_up.hpp"
+#include "core/api/param_binder.hpp"
 #include "core/plugin/plugin_api.hpp"
 
 namespace strand::prescribed_motions {
 
 namespace {
 
-ParamSchema spin_up_schema() {
-  ParamSchema s;
-  s.real("omega", "ω: the rate reached at t_spin and kept after [rad/s]");
-  s.real("t_spin", "T: the spin-up time").positive();
-  return s;
+struct SpinUpParams {
+  double omega = 0.0;
+  double t_spin = 0.0;
+};
+
+ParamBinder<SpinUpParams> spin_up_params() {
+  ParamBinder<SpinUpParams> b;
+  b.real("omega", &SpinUpParams::omega, "ω: the rate reached at t_spin and kept after [rad/s]");
+  b.real("t_spin", &SpinUpParams::t_spin, "T: the spin-up time").positive();
+  return b;
 }
 
+/// Both keys are nodes, which BuildContext resolves by key: nothing to bind.
 ParamSchema hub_frame_schema() {
   ParamSchema s;
   s.text("hub", "node whose rotation rz turns the frame (its ux, uy move it, when it has them)");
@@ -36,11 +43,13 @@ std::unique_ptr<Controller> make_hub_frame(const Params& p, BuildContext& ctx) {
 }
 
 void register_prescribed_motions(Registrar& r) {
+  const ParamBinder<SpinUpParams> spin_up = spin_up_params();
   r.add(FunctionType{"spin_up",
                      "spin-up ψ(t) = (ω/T)[t²/2 + (T/2π)²(cos(2πt/T) − 1)] for t ≤ T, ω(t − T/2) after "
                      "(Simo & Vu-Quoc 1986; Kane, Ryan & Banerjee 1987)",
-                     spin_up_schema(), [](const Params& p, BuildContext&) -> std::unique_ptr<TimeFunction> {
-                       return std::make_unique<SpinUp>(p.real("omega"), p.real("t_spin"));
+                     spin_up.schema(), [spin_up](const Params& p, BuildContext&) -> std::unique_ptr<TimeFunction> {
+                       const SpinUpParams in = spin_up.read(p);
+                       return std::make_unique<SpinUp>(in.omega, in.t_spin);
                      }});
   r.add_controller(ControllerType{"hub_frame",
                                   "sensor (no force): signals u, w, a node's displacement along and across its "

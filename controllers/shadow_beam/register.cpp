@@ -1,38 +1,55 @@
 // Registers the `shadow_beam` slewing controller (Eischen, Silverberg & Wang).
 #include <cmath>
+#include <optional>
 
 #include "controllers/shadow_beam/shadow_beam.hpp"
+#include "core/api/param_binder.hpp"
 #include "core/plugin/plugin_api.hpp"
 
 namespace strand::shadow_beam {
 
 namespace {
 
-ParamSchema schema() {
-  ParamSchema s;
-  s.text("root", "hinge node: the torque acts on its rotation rz, and θ1 is that rotation");
-  s.text("tip", "tip node whose inertial displacements (ux, uy) are sensed");
-  s.object("path", "function", "desired path θ0(t), e.g. {type: rest_to_rest_quintic, theta_end: 1.5708, t_end: 5}");
-  s.real("alpha1", "α1: angular rate gain (closed-loop damping rate), Eq. 12").defaults_to(0.0).non_negative();
-  s.real("alpha2", "α2: angular displacement gain (closed-loop frequency), Eq. 12").defaults_to(0.0).non_negative();
-  s.real("beta_c", "β_c: collocation gain, 0 = collocated, 1 = tip angle, Eq. 13").defaults_to(0.0).non_negative();
-  s.real("inertia", "I_m: rigid-beam inertia about the hinge (default m L²/3 of `beam`), Eq. 11").positive().optional();
-  s.text("beam", "element set whose translational mass m gives I_m = m L²/3").optional();
-  s.real("length", "L: unstretched length (default: distance from root to tip)").positive().optional();
-  return s;
+/// The gains and the optional beam data; I_m and L have defaults derived from the model.
+struct ShadowBeamParams {
+  double alpha1 = 0.0;
+  double alpha2 = 0.0;
+  double beta_c = 0.0;
+  std::optional<double> inertia;
+  std::optional<double> length;
+};
+
+ParamBinder<ShadowBeamParams> param_binder() {
+  using S = ShadowBeamParams;
+  ParamBinder<S> b;
+  // Nodes, the element set and the path are read by key through BuildContext.
+  b.by_hand().text("root", "hinge node: the torque acts on its rotation rz, and θ1 is that rotation");
+  b.by_hand().text("tip", "tip node whose inertial displacements (ux, uy) are sensed");
+  b.by_hand().object("path", "function",
+                     "desired path θ0(t), e.g. {type: rest_to_rest_quintic, theta_end: 1.5708, t_end: 5}");
+  b.real("alpha1", &S::alpha1, "α1: angular rate gain (closed-loop damping rate), Eq. 12").defaults_to(0.0).non_negative();
+  b.real("alpha2", &S::alpha2, "α2: angular displacement gain (closed-loop frequency), Eq. 12")
+      .defaults_to(0.0).non_negative();
+  b.real("beta_c", &S::beta_c, "β_c: collocation gain, 0 = collocated, 1 = tip angle, Eq. 13")
+      .defaults_to(0.0).non_negative();
+  b.real("inertia", &S::inertia, "I_m: rigid-beam inertia about the hinge (default m L²/3 of `beam`), Eq. 11")
+      .positive();
+  b.by_hand().text("beam", "element set whose translational mass m gives I_m = m L²/3").optional();
+  b.real("length", &S::length, "L: unstretched length (default: distance from root to tip)").positive();
+  return b;
 }
 
-std::unique_ptr<Controller> make(const Params& p, BuildContext& ctx) {
+std::unique_ptr<Controller> make(const ShadowBeamParams& in, const Params& p, BuildContext& ctx) {
   const Eigen::Vector2d span = ctx.position(p, "tip") - ctx.position(p, "root");
   if (!(span.norm() > 0.0)) throw p.error("tip", "the tip node coincides with the root node");
   ShadowBeamGains g;
-  g.alpha1 = p.real("alpha1");
-  g.alpha2 = p.real("alpha2");
-  g.beta_c = p.real("beta_c");
-  g.length = p.has("length") ? p.real("length") : span.norm();
+  g.alpha1 = in.alpha1;
+  g.alpha2 = in.alpha2;
+  g.beta_c = in.beta_c;
+  g.length = in.length.value_or(span.norm());
   g.reference_angle = std::atan2(span.y(), span.x());
-  if (p.has("inertia")) {
-    g.inertia = p.real("inertia");
+  if (in.inertia) {
+    g.inertia = *in.inertia;
   } else {
     if (!p.has("beam")) throw p.error("give either 'inertia' (I_m) or 'beam' (the element set whose m L²/3 is I_m)");
     g.inertia = ctx.element_set_mass(p, "beam") * g.length * g.length / 3.0;  // Eq. 11: I_m = m L²/3
@@ -42,10 +59,12 @@ std::unique_ptr<Controller> make(const Params& p, BuildContext& ctx) {
 }
 
 void register_shadow_beam(Registrar& r) {
+  const ParamBinder<ShadowBeamParams> params = param_binder();
   r.add_controller(ControllerType{"shadow_beam",
                                   "slewing torque M = M0 + Mc on the root rotation from the shadow-beam law "
                                   "(Eischen, Silverberg & Wang, Eqs. 1–13), with exact tangents",
-                                  schema(), make});
+                                  params.schema(),
+                                  [params](const Params& p, BuildContext& ctx) { return make(params.read(p), p, ctx); }});
 }
 
 }  // namespace

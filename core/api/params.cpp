@@ -130,6 +130,13 @@ ParamBuilder ParamSchema::object(const std::string& n, const std::string& kind,
   return b;
 }
 
+void ParamSchema::append(const ParamSchema& other) {
+  for (const auto& spec : other.specs_) {
+    if (find(spec.name)) throw Error("parameter '" + spec.name + "' declared twice in one schema");
+    specs_.push_back(spec);
+  }
+}
+
 const ParamSpec* ParamSchema::find(const std::string& name) const {
   for (const auto& s : specs_)
     if (s.name == name) return &s;

@@ -2,6 +2,8 @@
 // Parameter schemas (what a plugin type accepts) and validated parameter values.
 // Every plugin type declares a ParamSchema; the scenario loader validates the YAML block
 // against it and hands the plugin a Params object holding typed values and their locations.
+// A plugin normally declares its schema through a ParamBinder (core/api/param_binder.hpp),
+// which also fills its settings struct from the Params.
 #include <limits>
 #include <map>
 #include <memory>
@@ -49,6 +51,8 @@ class ParamBuilder {
  public:
   explicit ParamBuilder(ParamSpec& spec) : spec_(spec) {}
   ParamBuilder& defaults_to(ParamValue value);
+  /// A text default: defaults_to("lumped") (a bare literal would otherwise become a bool).
+  ParamBuilder& defaults_to(const char* text) { return defaults_to(ParamValue(std::string(text))); }
   ParamBuilder& optional();  ///< not required, no default: ask Params::has()
   ParamBuilder& positive();  ///< > 0
   ParamBuilder& non_negative();  ///< >= 0
@@ -75,6 +79,9 @@ class ParamSchema {
   ParamBuilder text_list(const std::string& name, const std::string& doc);
   /// A nested plugin object of the given kind, written as a map with a `type:` key.
   ParamBuilder object(const std::string& name, const std::string& kind, const std::string& doc);
+
+  /// Adds every parameter of `other`, in its order (a group shared by several schemas).
+  void append(const ParamSchema& other);
 
   const std::vector<ParamSpec>& specs() const { return specs_; }
   const ParamSpec* find(const std::string& name) const;

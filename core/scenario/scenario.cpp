@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/api/host_keys.hpp"
 #include "core/scenario/output_settings.hpp"
 #include "core/scenario/geometry_sets.hpp"
 #include "core/linalg/linear_solver.hpp"
@@ -397,7 +398,6 @@ class ScenarioBuilder final : public BuildContext {
     const auto sets = list_section(root_["model"], "element_sets", "model.element_sets");
     if (sets.empty()) throw error_at(root_["model"], "model.element_sets", "the model has no element sets");
     std::set<std::string> names;
-    const std::vector<std::string> host = {"name", "type", "line", "geometry", "connectivity"};
     for (std::size_t i = 0; i < sets.size(); ++i) {
       const std::string path = indexed("model.element_sets", i);
       const std::string type = type_of(sets[i], path, kind::element);
@@ -409,7 +409,7 @@ class ScenarioBuilder final : public BuildContext {
       const Params host_params = validate(host_schema, host_block, path);
       const std::string name = host_params.text("name");
       if (!names.insert(name).second) throw host_params.error("name", "duplicate element set name '" + name + "'");
-      const Params params = validate(entry.type.schema, sets[i], path, host);
+      const Params params = validate(entry.type.schema, sets[i], path, host_keys::element_set);
       note_use(kind::element, type, entry.origin);
 
       ElementSet set;
@@ -484,7 +484,7 @@ class ScenarioBuilder final : public BuildContext {
       const std::string path = indexed("constraints", i);
       const std::string type = type_of(items[i], path, kind::constraint);
       const auto& entry = reg_.constraints().at(type);
-      const Params p = validate(entry.type.schema, items[i], path, {"type"});
+      const Params p = validate(entry.type.schema, items[i], path, host_keys::constraint);
       note_use(kind::constraint, type, entry.origin);
       call_plugin(p, [&] {
         entry.type.apply(p, *this);
@@ -519,7 +519,7 @@ class ScenarioBuilder final : public BuildContext {
       const std::string name = host.text("name");
       for (const auto& f : sc_.model.forces)
         if (f.name == name) throw host.error("name", "duplicate controller/load name '" + name + "'");
-      const Params p = validate(entry.type.schema, items[i], path, {"type", "name"});
+      const Params p = validate(entry.type.schema, items[i], path, host_keys::controller);
       note_use(k, type, entry.origin);
       std::unique_ptr<Controller> made = call_plugin(p, [&] { return entry.type.make(p, *this); });
       if (!made) throw p.error("the " + type + " plugin made no object");
@@ -537,7 +537,7 @@ class ScenarioBuilder final : public BuildContext {
   void build_integrator() {
     const std::string type = type_of(root_["integrator"], "integrator", kind::integrator);
     const auto& entry = reg_.integrators().at(type);
-    const Params p = validate(entry.type.schema, root_["integrator"], "integrator", {"type"});
+    const Params p = validate(entry.type.schema, root_["integrator"], "integrator", host_keys::integrator);
     note_use(kind::integrator, type, entry.origin);
     sc_.integrator = PluginPtr<Integrator>(call_plugin(p, [&] { return entry.type.make(p); }), entry.library);
     sc_.integrator_type = type;

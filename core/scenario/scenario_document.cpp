@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/api/host_keys.hpp"
+
 namespace strand {
 
 namespace {
@@ -335,7 +337,7 @@ class ValueReader {
     if (!lookup_) throw fail("nested objects are not accepted here");
     const ParamSchema& schema =
         lookup_(spec->kind, spec->type, doc_.locate(node_["type"], path_ + ".type"), path_ + ".type");
-    spec->params = validate_params(schema, node_, path_, doc_, {"type"}, lookup_);
+    spec->params = validate_params(schema, node_, path_, doc_, host_keys::nested_object, lookup_);
     return std::shared_ptr<const ObjectSpec>(spec);
   }
 

@@ -16,5 +16,5 @@ target_compile_options(strand_testing PRIVATE $<TARGET_PROPERTY:strand_warnings,
 set_target_properties(strand_testing PROPERTIES EXPORT_NAME testing POSITION_INDEPENDENT_CODE ON)
 
 if(STRAND_BUILD_TESTS)
-  strand_add_test(test_sdk_checks SOURCES test/test_sdk_checks.cpp LIBRARIES strand_testing strand_spring_mass)
+  strand_add_test(test_sdk_checks SOURCES test/test_sdk_checks.cpp test/test_host_keys.cpp LIBRARIES strand_testing strand_spring_mass)
 endif()

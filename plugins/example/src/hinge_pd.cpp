@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/api/build_context.hpp"
+#include "core/api/param_binder.hpp"
 
 namespace example {
 
@@ -56,13 +57,18 @@ strand::ControllerType hinge_pd_type() {
   type.name = "hinge_pd";
   type.doc = "collocated PD torque on a node's rotation toward a desired path: "
              "−kp (θ − θ0(t)) − kd (θ̇ − θ0′(t))";
-  type.schema.text("node", "node whose rotation rz is sensed and driven (the root)");
-  type.schema.real("kp", "angle gain (torque per radian)").non_negative();
-  type.schema.real("kd", "rate gain (torque per radian per unit time)").defaults_to(0.0).non_negative();
-  type.schema.object("path", "function", "desired path θ0(t), e.g. {type: rest_to_rest_quintic, theta_end: 0.2, t_end: 2}");
-  type.make = [](const strand::Params& p, strand::BuildContext& ctx) {
-    return std::make_unique<HingePd>(HingePdGains{p.real("kp"), p.real("kd")}, ctx.function(p, "path"),
-                                     ctx.dof(p, "node", "rz"));
+  // The gains are bound to HingePdGains; the node and the path are declared by hand because
+  // the build context resolves them by key (ctx.dof, ctx.function), placing errors at the key.
+  using G = HingePdGains;
+  strand::ParamBinder<G> params;
+  params.by_hand().text("node", "node whose rotation rz is sensed and driven (the root)");
+  params.real("kp", &G::kp, "angle gain (torque per radian)").non_negative();
+  params.real("kd", &G::kd, "rate gain (torque per radian per unit time)").defaults_to(0.0).non_negative();
+  params.by_hand().object("path", "function",
+                          "desired path θ0(t), e.g. {type: rest_to_rest_quintic, theta_end: 0.2, t_end: 2}");
+  type.schema = params.schema();
+  type.make = [params](const strand::Params& p, strand::BuildContext& ctx) {
+    return std::make_unique<HingePd>(params.read(p), ctx.function(p, "path"), ctx.dof(p, "node", "rz"));
   };
   return type;
 }

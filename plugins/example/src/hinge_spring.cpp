@@ -5,6 +5,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "core/api/param_binder.hpp"
+
 namespace example {
 
 HingeSpring::HingeSpring(const HingeSpringProperties& properties) : properties_(properties) {
@@ -45,13 +47,17 @@ strand::ElementType hinge_spring_type() {
   type.name = "hinge_spring";
   type.doc = "nonlinear rotational spring–damper between the rotations of two nodes: "
              "M = k Δθ + k3 Δθ³ + c Δθ̇ with Δθ = θ2 − θ1 (massless)";
-  type.schema.real("k", "linear stiffness (moment per radian)").non_negative();
-  type.schema.real("k3", "cubic stiffness (moment per radian³; negative softens)").defaults_to(0.0);
-  type.schema.real("c", "damping (moment per radian per unit time)").defaults_to(0.0).non_negative();
+  // Each parameter once: its key, the member it fills, its doc, range and default.
+  using P = HingeSpringProperties;
+  strand::ParamBinder<P> params;
+  params.real("k", &P::k, "linear stiffness (moment per radian)").non_negative();
+  params.real("k3", &P::k3, "cubic stiffness (moment per radian³; negative softens)").defaults_to(0.0);
+  params.real("c", &P::c, "damping (moment per radian per unit time)").defaults_to(0.0).non_negative();
+  type.schema = params.schema();
   type.nodes_per_element = 2;
   type.node_dofs = {"rz"};
-  type.make = [](const strand::Params& p, std::span<const Eigen::Vector2d> /*positions*/) {
-    return std::make_unique<HingeSpring>(HingeSpringProperties{p.real("k"), p.real("k3"), p.real("c")});
+  type.make = [params](const strand::Params& p, std::span<const Eigen::Vector2d> /*positions*/) {
+    return std::make_unique<HingeSpring>(params.read(p));
   };
   return type;
 }

@@ -21,6 +21,7 @@
 
 #include "core/api/controller.hpp"
 #include "core/api/element.hpp"
+#include "core/api/host_keys.hpp"
 #include "core/api/params.hpp"
 #include "core/plugin/registry.hpp"
 
@@ -152,15 +153,16 @@ RigidBodyCheck check_rigid_body_invariance(const Element& element,
 
 // --- parameter schemas -------------------------------------------------------------------------
 
-/// Keys the scenario loader reads itself in an element set / a controller or load entry.
-inline const std::vector<std::string> element_host_keys{"name", "type", "line", "connectivity"};
-inline const std::vector<std::string> controller_host_keys{"name", "type"};
+/// Keys the scenario loader reads itself in an element set / a controller or load entry: the
+/// loader's own lists (core/api/host_keys.hpp).
+inline const std::vector<std::string>& element_host_keys = host_keys::element_set;
+inline const std::vector<std::string>& controller_host_keys = host_keys::controller;
 
 struct SchemaCheckOptions {
   std::vector<std::string> host_keys = controller_host_keys;  ///< element_host_keys for elements
   SchemaLookup nested_types;  ///< schemas of nested objects (`function` types); see schema_lookup
 
-  /// For an element type's schema (the loader reads name, type, line, connectivity).
+  /// For an element type's schema (the loader reads name, type, line, geometry, connectivity).
   static SchemaCheckOptions for_element(SchemaLookup nested = {}) { return {element_host_keys, std::move(nested)}; }
   /// For a controller or load type's schema (the loader reads name, type).
   static SchemaCheckOptions for_controller(SchemaLookup nested = {}) {
