@@ -36,7 +36,7 @@ struct PointDescription {
 
 PointDescription describe_point(const Scenario& scenario, const State& state, const std::string& about) {
   if (about == "rest") {
-    if (const auto end = find_maneuver_end(scenario.doc))
+    if (const auto end = find_maneuver_end(scenario.model))
       return {"the final rest state of " + end->controller + "'s maneuver: rotated rigidly by θ0(T) = " +
                   number(end->angle) + " about " + end->root + ", at rest, t = " + number(state.t) + " > T = " +
                   number(end->time),
@@ -48,10 +48,10 @@ PointDescription describe_point(const Scenario& scenario, const State& state, co
 
 State linearization_state(const Scenario& scenario, const System& system, const std::string& about) {
   if (about == "initial") return system.initial_state();
-  if (!find_maneuver_end(scenario.doc))
-    throw Error(scenario.doc.file() + ": --about rest needs a controller with root: and path: {theta_end, t_end}; "
-                "use --about initial");
-  return default_linearization_state(scenario, system);
+  if (!find_maneuver_end(scenario.model))
+    throw Error(scenario.doc.file() + ": --about rest needs a controller that declares the rest state it steers the "
+                "model to (shadow_beam does, with a rest-to-rest path); use --about initial");
+  return default_linearization_state(system);
 }
 
 const char* verdict_word(const StabilityVerdict& v) { return v.stable ? "stable" : "UNSTABLE"; }

@@ -22,6 +22,14 @@ ParamSchema schema() {
   return s;
 }
 
+/// The path's end when its parameters give it (the rest_to_rest_* paths' theta_end and
+/// t_end): then the controller declares the maneuver's rest state.
+std::optional<PathEnd> path_end(const Params& p) {
+  const Params& path = p.object("path").params;
+  if (!path.has("theta_end") || !path.has("t_end")) return std::nullopt;
+  return PathEnd{path.real("theta_end"), path.real("t_end")};
+}
+
 std::unique_ptr<Controller> make(const Params& p, BuildContext& ctx) {
   const Eigen::Vector2d span = ctx.position(p, "tip") - ctx.position(p, "root");
   if (!(span.norm() > 0.0)) throw p.error("tip", "the tip node coincides with the root node");
@@ -38,7 +46,7 @@ std::unique_ptr<Controller> make(const Params& p, BuildContext& ctx) {
     g.inertia = ctx.element_set_mass(p, "beam") * g.length * g.length / 3.0;  // Eq. 11: I_m = m L²/3
   }
   return std::make_unique<ShadowBeamController>(g, ctx.function(p, "path"), ctx.dof(p, "root", "rz"),
-                                                ctx.dof(p, "tip", "ux"), ctx.dof(p, "tip", "uy"));
+                                                ctx.dof(p, "tip", "ux"), ctx.dof(p, "tip", "uy"), path_end(p));
 }
 
 void register_shadow_beam(Registrar& r) {

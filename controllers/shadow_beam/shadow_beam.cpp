@@ -160,8 +160,9 @@ ShadowBeamOutput evaluate_shadow_beam(const ShadowBeamGains& gains, const Sensed
 
 ShadowBeamController::ShadowBeamController(const ShadowBeamGains& gains,
                                            std::unique_ptr<TimeFunction> path,
-                                           DofId root_rotation, DofId tip_ux, DofId tip_uy)
-    : gains_(gains), path_(std::move(path)) {
+                                           DofId root_rotation, DofId tip_ux, DofId tip_uy,
+                                           std::optional<PathEnd> path_end)
+    : gains_(gains), path_(std::move(path)), path_end_(path_end) {
   require(path_ != nullptr, "ShadowBeamController: the desired path is null");
   require(std::isfinite(gains.length) && gains.length > 0.0,
           "ShadowBeamController: the beam length L must be positive");
@@ -172,11 +173,18 @@ ShadowBeamController::ShadowBeamController(const ShadowBeamGains& gains,
           "ShadowBeamController: the gains must be finite");
   require(root_rotation != tip_ux && root_rotation != tip_uy && tip_ux != tip_uy,
           "ShadowBeamController: the root rotation and tip DOFs must be distinct");
+  require(!path_end || (std::isfinite(path_end->angle) && std::isfinite(path_end->time)),
+          "ShadowBeamController: the path's end angle and time must be finite");
   coupling_.acts_on = {root_rotation};
   coupling_.senses = {root_rotation, tip_ux, tip_uy};
   // Default start of the fuel integral: a beam at rest on the path at t = 0 (Mc = 0).
   last_time_ = 0.0;
   last_abs_torque_ = std::abs(gains_.inertia * path_->evaluate(last_time_).accel);
+}
+
+std::optional<RestState> ShadowBeamController::rest_state() const {
+  if (!path_end_) return std::nullopt;
+  return RestState{coupling_.acts_on[0], path_end_->angle, path_end_->time};
 }
 
 const std::vector<std::string>& ShadowBeamController::signal_names() const {

@@ -17,6 +17,7 @@
 #include <array>
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -62,6 +63,13 @@ struct ShadowBeamOutput {
   std::array<double, 3> dM_dv{};  ///< ∂M/∂(θ1', u1', u2')
 };
 
+/// Where and when the desired path comes to rest: θ0(t) = angle with θ0' = θ0'' = 0 for
+/// t ≥ time (a rest-to-rest path's theta_end and t_end).
+struct PathEnd {
+  double angle = 0.0;
+  double time = 0.0;
+};
+
 /// The angle equal to `angle` modulo 2π in (−π, π].
 double wrap_to_pi(double angle);
 
@@ -93,9 +101,10 @@ class ShadowBeamController final : public Controller {
   static constexpr std::size_t kNumSignals = 11;
 
   /// Throws strand::Error for a null path, L ≤ 0, I_m ≤ 0, non-finite gains or repeated
-  /// DOF ids.
+  /// DOF ids. With path_end the controller declares the maneuver's rest state.
   ShadowBeamController(const ShadowBeamGains& gains, std::unique_ptr<TimeFunction> path,
-                       DofId root_rotation, DofId tip_ux, DofId tip_uy);
+                       DofId root_rotation, DofId tip_ux, DofId tip_uy,
+                       std::optional<PathEnd> path_end = std::nullopt);
 
   /// acts_on = {root_rotation}; senses = {root_rotation, tip_ux, tip_uy}.
   const Coupling& coupling() const override { return coupling_; }
@@ -110,6 +119,9 @@ class ShadowBeamController final : public Controller {
   std::vector<double> save_state() const override;
   /// Inverse of save_state; throws strand::Error unless state.size() == 3.
   void restore_state(std::span<const double> state) override;
+  /// With a path end: the beam at rest, turned rigidly by θ0(T) about the root (the hinge),
+  /// from T on: where the law holds a beam that has stopped vibrating. Otherwise none.
+  std::optional<RestState> rest_state() const override;
 
   double fuel() const { return fuel_; }  ///< ∫|M| dt up to the last accepted point
   const ShadowBeamGains& gains() const { return gains_; }
@@ -124,6 +136,7 @@ class ShadowBeamController final : public Controller {
   ShadowBeamGains gains_;
   std::unique_ptr<TimeFunction> path_;
   Coupling coupling_;
+  std::optional<PathEnd> path_end_;
   double fuel_ = 0.0;             ///< ∫|M| dt from the start to last_time_
   double last_abs_torque_ = 0.0;  ///< |M| at last_time_
   double last_time_ = 0.0;        ///< time of the last accepted point

@@ -78,10 +78,6 @@ StabilityVerdict verdict(const StabilityResult& r, double largest_magnitude) {
   return out;
 }
 
-const YAML::Node child(const YAML::Node& map, const char* key) {
-  return map.IsMap() ? map[key] : YAML::Node();
-}
-
 }  // namespace
 
 const char* to_string(ModeGrowth growth) {
@@ -136,28 +132,27 @@ std::optional<double> parse_frequency_cutoff(const std::string& text, double dt)
   return value;
 }
 
-std::optional<ManeuverEnd> find_maneuver_end(const ScenarioDocument& doc) {
-  const YAML::Node controllers = child(doc.root(), "controllers");
-  if (!controllers.IsSequence()) return std::nullopt;
-  for (std::size_t i = 0; i < controllers.size(); ++i) {
-    const YAML::Node entry = controllers[i];
-    const YAML::Node path = child(entry, "path");
-    const YAML::Node root = child(entry, "root");
-    const YAML::Node angle = child(path, "theta_end");
-    const YAML::Node time = child(path, "t_end");
-    if (!root.IsScalar() || !angle.IsScalar() || !time.IsScalar()) continue;
-    const YAML::Node name = child(entry, "name");
-    return ManeuverEnd{name.IsScalar() ? name.as<std::string>() : "controllers[" + std::to_string(i) + "]",
-                       root.as<std::string>(), angle.as<double>(), time.as<double>()};
+std::optional<ManeuverEnd> find_maneuver_end(const Model& model) {
+  std::optional<ManeuverEnd> end;
+  for (const ForceProvider& force : model.forces) {
+    const std::optional<RestState> rest = force.controller->rest_state();
+    if (!rest) continue;
+    if (end)
+      throw Error("controllers " + end->controller + " and " + force.name +
+                  " both declare a rest state to steer the model to; the stability analysis and sweeps need at most one");
+    if (rest->pivot < 0 || rest->pivot >= model.dof_count())
+      throw Error("controller " + force.name + " declares a rest state about DOF " + std::to_string(rest->pivot) +
+                  ", which the model does not have");
+    const int node = model.dof_node(rest->pivot);
+    end = ManeuverEnd{force.name, model.nodes[node].name, node, rest->angle, rest->from};
   }
-  return std::nullopt;
+  return end;
 }
 
-State rigidly_rotated_rest_state(const System& system, const std::string& root, double angle, double t) {
+State rigidly_rotated_rest_state(const System& system, int root, double angle, double t) {
   const Model& model = system.model();
-  const std::optional<int> root_node = model.find_node(root);
-  if (!root_node) throw Error("rigid rotation: no node '" + root + "'");
-  const Eigen::Vector2d pivot = model.nodes[*root_node].position;
+  const std::string& root_name = model.nodes.at(root).name;
+  const Eigen::Vector2d pivot = model.nodes[root].position;
   const Eigen::Rotation2Dd rotation(angle);
 
   State state;
@@ -177,14 +172,14 @@ State rigidly_rotated_rest_state(const System& system, const std::string& root, 
     const int e = system.dofs().equation(dof);
     if (e >= 0) state.d[e] = value;
     else if (std::abs(value) > 1e-12 * std::max(1.0, x.norm()))
-      throw Error("rigid rotation about '" + root + "' moves the fixed DOF " + model.describe_dof(dof));
+      throw Error("rigid rotation about '" + root_name + "' moves the fixed DOF " + model.describe_dof(dof));
   }
   return state;
 }
 
-State default_linearization_state(const Scenario& scenario, const System& system) {
-  if (const auto end = find_maneuver_end(scenario.doc))
-    return rigidly_rotated_rest_state(system, end->root, end->angle, end->time + 1.0);
+State default_linearization_state(const System& system) {
+  if (const auto end = find_maneuver_end(system.model()))
+    return rigidly_rotated_rest_state(system, end->root_node, end->angle, end->time + 1.0);
   State state = system.initial_state();
   state.t = 0.0;
   return state;

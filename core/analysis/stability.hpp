@@ -70,24 +70,28 @@ StabilityResult stability_analysis(System& system, double t, const Vector& d, co
 /// can represent) or "none" / "" (no cut-off). Throws strand::Error otherwise.
 std::optional<double> parse_frequency_cutoff(const std::string& text, double dt);
 
-/// The end of a rest-to-rest maneuver as a scenario describes it: the first controller that
-/// has a `root:` node and a `path:` with `theta_end` and `t_end` (the shadow-beam law).
+/// The end of a maneuver: the rest state the model's controllers declare
+/// (Controller::rest_state, core/api/controller.hpp).
 struct ManeuverEnd {
-  std::string controller;  ///< its name (or controllers[i])
-  std::string root;        ///< hinge node
-  double angle = 0.0;      ///< θ0(T) = path.theta_end
-  double time = 0.0;       ///< T = path.t_end
+  std::string controller;  ///< the declaring controller's (or load's) name
+  std::string root;        ///< the node turned about
+  int root_node = -1;      ///< its index in Model::nodes
+  double angle = 0.0;      ///< the rigid rotation of the rest state
+  double time = 0.0;       ///< T: at rest from then on
 };
-std::optional<ManeuverEnd> find_maneuver_end(const ScenarioDocument& doc);
+/// None when no controller declares a rest state; throws strand::Error naming them when more
+/// than one does (which rest would be meant?) or when the declared pivot is not a DOF.
+std::optional<ManeuverEnd> find_maneuver_end(const Model& model);
 
-/// The reference configuration rotated rigidly by `angle` about node `root`, at rest:
-/// every node moved to R(angle)(x − x_root) + x_root (ux, uy), every rotation DOF (rz) set
-/// to `angle`. Throws strand::Error for another DOF name or when a fixed DOF would move.
-State rigidly_rotated_rest_state(const System& system, const std::string& root, double angle, double t);
+/// The reference configuration rotated rigidly by `angle` about node `root` (an index in
+/// Model::nodes), at rest: every node moved to R(angle)(x − x_root) + x_root (ux, uy), every
+/// rotation DOF (rz) set to `angle`. Throws strand::Error for another DOF name or when a
+/// fixed DOF would move.
+State rigidly_rotated_rest_state(const System& system, int root, double angle, double t);
 
 /// The state the stability analysis linearizes about by default: the maneuver's final rest
-/// state (rigidly rotated to θ0(T), at rest) at t = T + 1, after the path has come to rest.
-/// Without a maneuver in the scenario: the initial state at t = 0.
-State default_linearization_state(const Scenario& scenario, const System& system);
+/// state (rigidly rotated, at rest) at t = T + 1, after the path has come to rest. Without a
+/// declared rest state: the initial state at t = 0.
+State default_linearization_state(const System& system);
 
 }  // namespace strand

@@ -17,6 +17,7 @@
 #include "core/run/interrupt.hpp"
 #include "core/run/run_driver.hpp"
 #include "core/scenario/scenario.hpp"
+#include "core/scenario/sweep_settings.hpp"
 #include "core/analysis/stability.hpp"
 #include "core/assembly/system.hpp"
 
@@ -40,7 +41,7 @@ std::vector<std::string> split(const std::string& text, char separator) {
   return parts;
 }
 
-/// Thrown from the probe sink to stop a run whose |v| left a bound; `reason` says which.
+/// Thrown from the probe sink to stop a run whose |P| left a bound; `reason` says which.
 struct BlowUp {
   std::string reason;
 };
@@ -69,63 +70,76 @@ std::string format_number(double x) {
   return o.str();
 }
 
-/// Records what the sweep reads from a run: |v| and the fuel at every step. After T, the
-/// interval (T, t_end] is halved: the ratio of the largest |v| in the late half to that in
-/// the early half says whether the vibration left after the maneuver grows (> 1) or decays.
+/// Records what the sweep reads from a run: the `final` probes and |P| of the peak probe P at
+/// every step. After T, the interval (T, t_end] is halved: the ratio of the largest |P| in the
+/// late half to that in the early half says whether the vibration left after the maneuver
+/// grows (> 1) or decays.
 struct RunTracker {
-  std::optional<std::size_t> v_column, fuel_column;  // positions in a recorded row
+  std::vector<std::size_t> final_columns;  // positions in a recorded row, one per final probe
+  std::vector<double> finals;              // their last values
+  std::optional<std::size_t> peak_column;
+  std::string peak;  // P's name, for messages
   double after = std::numeric_limits<double>::infinity();
   double halfway = std::numeric_limits<double>::infinity();
   double blowup = std::numeric_limits<double>::infinity();
-  double growth_bound = 0.0;  // × max |v| up to `after`, for t > after (0: off)
-  double max_abs_v = 0.0, fuel = 0.0, t = 0.0;
-  double max_before = 0.0;  // max |v| for t <= after
-  std::optional<double> early, late;  // max |v| in (T, halfway] and (halfway, t_end]
+  double growth_bound = 0.0;  // × max |P| up to `after`, for t > after (0: off)
+  double max_abs = 0.0, t = 0.0;
+  double max_before = 0.0;  // max |P| for t <= after
+  std::optional<double> early, late;  // max |P| in (T, halfway] and (halfway, t_end]
 
   void observe(const std::vector<double>& row) {
     t = row[0];
-    if (fuel_column) fuel = row[*fuel_column];
-    if (!v_column) return;
-    const double abs_v = std::abs(row[*v_column]);
-    if (!(abs_v <= blowup))  // NaN too
-      throw BlowUp{"|v| = " + format_number(abs_v) + " passed the blow-up bound " + format_number(blowup) +
+    for (std::size_t k = 0; k < final_columns.size(); ++k) finals[k] = row[final_columns[k]];
+    if (!peak_column) return;
+    const double abs_value = std::abs(row[*peak_column]);
+    const std::string abs_name = "|" + peak + "|";
+    if (!(abs_value <= blowup))  // NaN too
+      throw BlowUp{abs_name + " = " + format_number(abs_value) + " passed the blow-up bound " + format_number(blowup) +
                    " at t = " + format_number(t)};
-    max_abs_v = std::max(max_abs_v, abs_v);
+    max_abs = std::max(max_abs, abs_value);
     if (t <= after) {
-      max_before = max_abs_v;
+      max_before = max_abs;
       return;
     }
-    if (growth_bound > 0.0 && max_before > 0.0 && abs_v > growth_bound * max_before)
-      throw BlowUp{"|v| = " + format_number(abs_v) + " passed " + format_number(growth_bound) +
-                   " x the largest |v| up to T = " + format_number(after) + " (" + format_number(max_before) +
-                   ") at t = " + format_number(t) + ": the vibration after the maneuver grows"};
+    if (growth_bound > 0.0 && max_before > 0.0 && abs_value > growth_bound * max_before)
+      throw BlowUp{abs_name + " = " + format_number(abs_value) + " passed " + format_number(growth_bound) +
+                   " x the largest " + abs_name + " up to T = " + format_number(after) + " (" +
+                   format_number(max_before) + ") at t = " + format_number(t) +
+                   ": the vibration after the maneuver grows"};
     std::optional<double>& half = t <= halfway ? early : late;
-    half = std::max(half.value_or(0.0), abs_v);
+    half = std::max(half.value_or(0.0), abs_value);
   }
 };
 
-/// Keeps only the probes the sweep reads (v, fuel), recorded at every step, and no checks:
-/// output settings, not numerics.
-void track_only_v_and_fuel(Scenario& scenario, RunTracker& tracker) {
+/// Keeps only the probes the sweep reads (the sweep: block's), recorded at every step, and no
+/// checks: output settings, not numerics.
+void track_only_reported_probes(Scenario& scenario, const SweepReport& report, RunTracker& tracker) {
   std::vector<ProbeSpec> kept;
-  auto keep = [&](const char* name, std::optional<std::size_t>& column) {
-    if (const auto i = probe_named(scenario, name)) {
-      column = kept.size() + 1;  // after t
-      kept.push_back(scenario.output.probes[*i]);
-    }
+  auto column_of = [&](const std::string& name) -> std::size_t {
+    for (std::size_t k = 0; k < kept.size(); ++k)
+      if (kept[k].name == name) return k + 1;  // after t
+    const auto i = probe_named(scenario, name);
+    if (!i) throw Error(scenario.doc.file() + ": sweep: no probe '" + name + "' at this point");
+    kept.push_back(scenario.output.probes[*i]);
+    return kept.size();
   };
-  keep("v", tracker.v_column);
-  keep("fuel", tracker.fuel_column);
+  if (report.peak) {
+    tracker.peak_column = column_of(*report.peak);
+    tracker.peak = *report.peak;
+  }
+  for (const std::string& name : report.final) tracker.final_columns.push_back(column_of(name));
+  tracker.finals.assign(report.final.size(), 0.0);
   scenario.output.probes = kept;
   scenario.output.every = 1;
   scenario.checks.clear();
 }
 
-void simulate(const SweepDefinition& definition, Scenario& scenario, System& system, SweepPointResult& r) {
+void simulate(const SweepDefinition& definition, const SweepReport& report, Scenario& scenario, System& system,
+              SweepPointResult& r) {
   RunTracker tracker;
-  track_only_v_and_fuel(scenario, tracker);
+  track_only_reported_probes(scenario, report, tracker);
   if (definition.after) tracker.after = *definition.after;
-  else if (const auto end = find_maneuver_end(scenario.doc)) tracker.after = end->time;
+  else if (const auto end = find_maneuver_end(scenario.model)) tracker.after = end->time;
   tracker.halfway = 0.5 * (tracker.after + scenario.run.t_end);
   tracker.blowup = definition.blowup ? *definition.blowup : 1.5 * model_extent(scenario.model);
   tracker.growth_bound = definition.growth_bound;
@@ -137,14 +151,14 @@ void simulate(const SweepDefinition& definition, Scenario& scenario, System& sys
     cuts = static_cast<int>(partial.cuts.size());
   };
   try {
-    const RunReport report =
+    const RunReport run =
         run_time_loop(scenario, system, [&](const std::vector<double>& row) { tracker.observe(row); }, count);
-    count(report, State{});
-    tracker.t = report.t_reached;
-    if (report.interrupted) r.interrupted = true;
-    else if (!report.completed) {
+    count(run, State{});
+    tracker.t = run.t_reached;
+    if (run.interrupted) r.interrupted = true;
+    else if (!run.completed) {
       r.failed = true;
-      r.reason = report.message;
+      r.reason = run.message;
     }
   } catch (const BlowUp& b) {
     r.failed = true;
@@ -154,17 +168,19 @@ void simulate(const SweepDefinition& definition, Scenario& scenario, System& sys
   r.newton_iterations = iterations;
   r.step_cuts = cuts;
   r.t_reached = tracker.t;
-  if (tracker.fuel_column) r.fuel = tracker.fuel;
-  if (tracker.v_column) r.max_abs_v = tracker.max_abs_v;
-  if (tracker.early) r.max_abs_v_after = std::max(*tracker.early, tracker.late.value_or(0.0));
-  if (tracker.early && tracker.late && *tracker.early > 0.0) r.v_growth = *tracker.late / *tracker.early;
+  std::size_t k = 0;
+  for (; k < tracker.finals.size(); ++k) r.reported[k] = tracker.finals[k];
+  if (!tracker.peak_column) return;
+  r.reported[k] = tracker.max_abs;
+  if (tracker.early) r.reported[k + 1] = std::max(*tracker.early, tracker.late.value_or(0.0));
+  if (tracker.early && tracker.late && *tracker.early > 0.0) r.reported[k + 2] = *tracker.late / *tracker.early;
 }
 
 void analyze_stability(const SweepDefinition& definition, const Scenario& scenario, System& system,
                        SweepPointResult& r) {
   StabilityOptions options;
   options.cutoff = parse_frequency_cutoff(definition.cutoff, scenario.run.dt);
-  const State state = default_linearization_state(scenario, system);
+  const State state = default_linearization_state(system);
   const StabilityResult s = stability_analysis(system, state.t, state.d, state.v, options);
   r.stable = s.all.stable;
   r.largest_real_part = s.all.largest_real_part;
@@ -262,14 +278,6 @@ nlohmann::json SweepDefinition::to_json() const {
           {"cutoff", cutoff}};
 }
 
-SweepEvaluator::SweepEvaluator(SweepDefinition definition, Registry& registry)
-    : definition_(std::move(definition)), registry_(registry) {
-  const ScenarioDocument doc = ScenarioDocument::load_string(definition_.text, definition_.file);
-  builds_load_plugins_ = doc.root().IsMap() && doc.root()["plugins"];
-}
-
-SweepDocuments::SweepDocuments(const SweepDefinition& definition) : definition_(definition) {}
-
 namespace {
 
 ScenarioDocument parsed_with_overrides(const SweepDefinition& definition) {
@@ -279,6 +287,17 @@ ScenarioDocument parsed_with_overrides(const SweepDefinition& definition) {
 }
 
 }  // namespace
+
+SweepReport SweepDefinition::report() const { return read_sweep_report(parsed_with_overrides(*this)); }
+
+SweepEvaluator::SweepEvaluator(SweepDefinition definition, Registry& registry)
+    : definition_(std::move(definition)), registry_(registry) {
+  const ScenarioDocument doc = ScenarioDocument::load_string(definition_.text, definition_.file);
+  builds_load_plugins_ = doc.root().IsMap() && doc.root()["plugins"];
+  report_ = definition_.report();
+}
+
+SweepDocuments::SweepDocuments(const SweepDefinition& definition) : definition_(definition) {}
 
 ScenarioDocument SweepDocuments::document(int index, bool located) {
   if (!base_ && !located) base_ = parsed_with_overrides(definition_);
@@ -293,6 +312,10 @@ void SweepEvaluator::check_definition() const {
   Scenario scenario = build_scenario(documents.document(0, true), registry_);
   System system(scenario.model, scenario.run.solver);
   parse_frequency_cutoff(definition_.cutoff, scenario.run.dt);
+  sweep_csv_columns(definition_);
+  if (!definition_.stability_only && !report_.peak && (definition_.blowup || definition_.after))
+    throw Error(definition_.file + ": --blowup and --after act on the probe the sweep watches; name it in the "
+                "scenario's sweep: {peak: PROBE}");
 }
 
 Scenario SweepEvaluator::build(SweepDocuments& documents, int index) const {
@@ -313,13 +336,14 @@ SweepPointResult SweepEvaluator::evaluate(int index, SweepDocuments& documents) 
   SweepPointResult r;
   r.index = index;
   r.values = definition_.point_values(index);
+  r.reported.assign(reported_columns(report_).size(), std::nullopt);
   try {
     std::unique_lock lock(build_mutex_, std::defer_lock);
     if (builds_load_plugins_) lock.lock();  // build_scenario loads the scenario's plugins
     Scenario scenario = build(documents, index);
     if (lock) lock.unlock();
     System system(scenario.model, scenario.run.solver);
-    if (!definition_.stability_only) simulate(definition_, scenario, system, r);
+    if (!definition_.stability_only) simulate(definition_, report_, scenario, system, r);
     if (r.interrupted) return r;
     try {
       analyze_stability(definition_, scenario, system, r);
@@ -373,13 +397,25 @@ bool evaluate_points(const SweepEvaluator& evaluator, const std::vector<int>& in
   return !interrupted;
 }
 
+std::vector<std::string> reported_columns(const SweepReport& report) {
+  std::vector<std::string> columns = report.final;
+  if (report.peak)
+    for (const std::string& c : {"max_abs_" + *report.peak, "max_abs_" + *report.peak + "_after", *report.peak + "_growth"})
+      columns.push_back(c);
+  return columns;
+}
+
 std::vector<std::string> sweep_csv_columns(const SweepDefinition& definition) {
   std::vector<std::string> columns{"index"};
   for (const auto& a : definition.axes) columns.push_back(a.key);
-  for (const char* c : {"status", "stable", "largest_real_part", "stable_below_cutoff", "largest_real_part_below_cutoff",
-                        "fuel", "max_abs_v", "max_abs_v_after", "v_growth", "steps", "newton_iterations", "step_cuts", "t_reached",
-                        "reason"})
+  for (const char* c : {"status", "stable", "largest_real_part", "stable_below_cutoff", "largest_real_part_below_cutoff"})
     columns.push_back(c);
+  for (const std::string& c : reported_columns(definition.report())) columns.push_back(c);
+  for (const char* c : {"steps", "newton_iterations", "step_cuts", "t_reached", "reason"}) columns.push_back(c);
+  for (auto c = columns.begin(); c != columns.end(); ++c)
+    if (std::find(columns.begin(), c, *c) != c)
+      throw Error(definition.file + ": sweep.csv would have two columns '" + *c +
+                  "'; give the probe the sweep: block names another name (output.probes[].name)");
   return columns;
 }
 
@@ -398,9 +434,11 @@ std::string sweep_csv_row(const SweepPointResult& r) {
   for (double v : r.values) row += "," + shortest_text(v);
   for (const std::string& field :
        {std::string(r.failed ? "failed" : "ok"), optional_text(r.stable), optional_text(r.largest_real_part),
-        optional_text(r.stable_below_cutoff), optional_text(r.largest_real_part_below_cutoff), optional_text(r.fuel),
-        optional_text(r.max_abs_v), optional_text(r.max_abs_v_after), optional_text(r.v_growth), optional_text(r.steps),
-        optional_text(r.newton_iterations), optional_text(r.step_cuts), optional_text(r.t_reached), reason})
+        optional_text(r.stable_below_cutoff), optional_text(r.largest_real_part_below_cutoff)})
+    row += "," + field;
+  for (const std::optional<double>& value : r.reported) row += "," + optional_text(value);
+  for (const std::string& field : {optional_text(r.steps), optional_text(r.newton_iterations),
+                                   optional_text(r.step_cuts), optional_text(r.t_reached), reason})
     row += "," + field;
   return row;
 }
@@ -413,13 +451,15 @@ std::vector<std::pair<int, std::string>> read_sweep_csv(const std::string& path,
   const std::string text = buffer.str();
   std::vector<std::pair<int, std::string>> rows;
   std::vector<bool> seen(definition.point_count(), false);
+  const std::size_t column_count = sweep_csv_columns(definition).size();
+  const std::string expected_header = sweep_csv_header(definition);
   std::size_t begin = 0;
   bool header = true;
   for (std::size_t end; (end = text.find('\n', begin)) != std::string::npos; begin = end + 1) {
     const std::string line = text.substr(begin, end - begin);
     if (header) {
-      if (line != sweep_csv_header(definition))
-        throw Error(path + ": the columns differ from this sweep's (" + sweep_csv_header(definition) +
+      if (line != expected_header)
+        throw Error(path + ": the columns differ from this sweep's (" + expected_header +
                     "); use another --out folder or --force");
       header = false;
       continue;
@@ -428,7 +468,7 @@ std::vector<std::pair<int, std::string>> read_sweep_csv(const std::string& path,
     int index = -1;
     const auto r = std::from_chars(fields[0].data(), fields[0].data() + fields[0].size(), index);
     const bool index_ok = r.ec == std::errc() && index >= 0 && index < definition.point_count();
-    if (!index_ok || fields.size() != sweep_csv_columns(definition).size())
+    if (!index_ok || fields.size() != column_count)
       throw Error(path + ": malformed row '" + line + "'");
     const std::vector<double> values = definition.point_values(index);
     for (std::size_t k = 0; k < values.size(); ++k)

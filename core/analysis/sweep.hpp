@@ -7,7 +7,9 @@
 //
 // Results are one CSV row per point (sweep.csv), written as points finish; numbers are the
 // shortest text that reads back to the same double, so a row is the same whichever thread,
-// process or machine computed it.
+// process or machine computed it. Besides the stability verdict and the run's counts, a row
+// holds what the scenario's sweep: block names (docs/scenario-format.md, "sweep"): the last
+// value of each `final` probe, and the peaks of the `peak` probe.
 #include <functional>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -45,15 +47,19 @@ struct SweepDefinition {
   std::vector<std::string> overrides;  ///< --set applied to every point, before the grid's
   std::vector<GridAxis> axes;          ///< the first axis varies slowest
   bool stability_only = false;         ///< no time simulation: the stability analysis alone
-  std::optional<double> after;         ///< max |v| after this time (default: the maneuver's T)
-  std::optional<double> blowup;        ///< stop a run when |v| exceeds this (default: see below)
-  /// After `after`, stop a run whose |v| exceeds this times its largest |v| up to `after`
+  // The peak probe P (sweep.peak) and its guards; without a peak probe nothing is watched.
+  std::optional<double> after;         ///< max |P| after this time (default: the maneuver's T)
+  std::optional<double> blowup;        ///< stop a run when |P| exceeds this (default: see below)
+  /// After `after`, stop a run whose |P| exceeds this times its largest |P| up to `after`
   /// (the maneuver's own deflection): a vibration left by the maneuver that outgrows the
   /// maneuver grows. 0: off.
   double growth_bound = 1.5;
   std::string cutoff;                  ///< frequency cut-off text (parse_frequency_cutoff)
 
   int point_count() const;
+  /// The scenario's sweep: block (text and overrides): what each row reports. Throws the
+  /// located strand::Error of a bad block.
+  SweepReport report() const;
   /// The grid values of point `index` (0 ≤ index < point_count()), one per axis.
   std::vector<double> point_values(int index) const;
   /// The --set assignments of point `index` after the overrides: KEY=VALUE per axis.
@@ -73,13 +79,12 @@ struct SweepPointResult {
   // The stability analysis about the maneuver's final rest state.
   std::optional<bool> stable, stable_below_cutoff;
   std::optional<double> largest_real_part, largest_real_part_below_cutoff;
-  // The time simulation.
-  std::optional<double> fuel;             ///< final value of the `fuel` probe
-  std::optional<double> max_abs_v;        ///< max |v| over the run (`v` probe)
-  std::optional<double> max_abs_v_after;  ///< max |v| for t > after
-  /// max |v| over the late half of (after, t_end] / max |v| over the early half: > 1 when the
-  /// vibration left after the maneuver grows
-  std::optional<double> v_growth;
+  // The time simulation. `reported` holds the sweep: block's columns (reported_columns):
+  //  * the last value of each `final` probe, then for the `peak` probe P:
+  //  * max_abs_P: max |P| over the run; max_abs_P_after: max |P| for t > after;
+  //  * P_growth: max |P| over the late half of (after, t_end] / max |P| over the early half,
+  //    > 1 when the vibration left after the maneuver grows.
+  std::vector<std::optional<double>> reported;
   std::optional<int> steps, newton_iterations, step_cuts;
   std::optional<double> t_reached;
 };
@@ -117,6 +122,7 @@ class SweepEvaluator {
   Scenario build(SweepDocuments& documents, int index) const;
 
   SweepDefinition definition_;
+  SweepReport report_;  ///< definition_.report()
   Registry& registry_;
   bool builds_load_plugins_ = false;  ///< the scenario has a plugins: block
   mutable std::mutex build_mutex_;
@@ -128,7 +134,12 @@ class SweepEvaluator {
 bool evaluate_points(const SweepEvaluator& evaluator, const std::vector<int>& indices, int jobs,
                      const std::function<void(const SweepPointResult&)>& on_result);
 
-/// sweep.csv: the header and one line per point.
+/// The columns a sweep: block adds: its `final` probes' names, then max_abs_P,
+/// max_abs_P_after and P_growth for its `peak` probe P.
+std::vector<std::string> reported_columns(const SweepReport& report);
+
+/// sweep.csv: the header and one line per point. Throws strand::Error when two columns
+/// would have the same name (a probe named like one of the sweep's own columns).
 std::vector<std::string> sweep_csv_columns(const SweepDefinition& definition);
 std::string sweep_csv_header(const SweepDefinition& definition);
 /// One row, without the newline. The reason is the last column (commas replaced by ';').

@@ -1,7 +1,9 @@
 #pragma once
 // A controller (or a load): generalized forces on the DOFs it acts on, computed from the
 // DOFs it senses, with the exact partial derivatives so that Newton stays quadratic.
-// It may publish named signals that probes record.
+// It may publish named signals that probes record, and declare the state of rest it steers
+// the model to.
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -28,6 +30,18 @@ struct ControllerEvaluation {
   std::span<double> signals;    ///< out: one value per signal_names() entry; empty if not wanted
 };
 
+/// A state of rest a controller steers the model to and then holds: the reference
+/// configuration turned rigidly in the plane by `angle` (counterclockwise) about the reference
+/// position of the node that carries the DOF `pivot`, every velocity zero, from time `from` on.
+/// The stability analysis linearizes about it (core/analysis/stability.hpp) and sweeps watch
+/// the vibration after `from`. A rest of another shape (two joints at different angles, a
+/// rotation in space) needs a richer description here, and a new plugin ABI version.
+struct RestState {
+  DofId pivot = -1;    ///< any DOF of the node turned about (e.g. the hinge's rotation)
+  double angle = 0.0;  ///< [rad]
+  double from = 0.0;   ///< when the model is at rest there (the end of the maneuver)
+};
+
 class Controller {
  public:
   virtual ~Controller() = default;
@@ -43,6 +57,9 @@ class Controller {
   /// Internal state for checkpoints (running integrals); empty for stateless controllers.
   virtual std::vector<double> save_state() const { return {}; }
   virtual void restore_state(std::span<const double> /*state*/) {}
+  /// The rest state this controller steers the model to, when it has one; at most one
+  /// controller of a model may declare one. Default: none.
+  virtual std::optional<RestState> rest_state() const { return std::nullopt; }
 };
 
 }  // namespace strand

@@ -13,7 +13,7 @@
 
 /// Bumped whenever an interface a plugin implements or calls changes (and only then: the
 /// System's layout is not part of it). The history is in docs/plugin-abi.md.
-#define STRAND_ABI_VERSION 9u
+#define STRAND_ABI_VERSION 10u
 
 #define STRAND_DETAIL_STR2(x) #x
 #define STRAND_DETAIL_STR(x) STRAND_DETAIL_STR2(x)

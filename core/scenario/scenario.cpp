@@ -7,6 +7,7 @@
 
 #include "core/scenario/output_settings.hpp"
 #include "core/scenario/geometry_sets.hpp"
+#include "core/scenario/sweep_settings.hpp"
 #include "core/linalg/linear_solver.hpp"
 #include "core/plugin/plugin_loader.hpp"
 
@@ -33,7 +34,8 @@ std::string join_names(const std::vector<std::string>& names, std::size_t limit 
 
 const std::vector<std::string> kTopLevelKeys = {"format_version", "plugins", "model", "initial_conditions",
                                                 "constraints", "loads", "controllers", "integrator",
-                                                "run", "output", "checks", "modal_checks", "description"};
+                                                "run", "output", "checks", "modal_checks", "sweep",
+                                                "description"};
 
 ParamSchema plugins_schema() {
   ParamSchema s;
@@ -169,6 +171,7 @@ class ScenarioBuilder final : public BuildContext {
     build_integrator();
     build_run();
     build_output();
+    sc_.sweep = read_sweep_report(doc_, &sc_.output.probes);
     build_checks();
     build_modal_checks();
   }

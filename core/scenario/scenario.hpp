@@ -67,6 +67,13 @@ struct OutputSettings {
   std::optional<GeometryOutputSettings> geometry;
 };
 
+/// sweep: what `strand sweep` reports of each run besides the stability verdict
+/// (core/scenario/sweep_settings.hpp, core/analysis/sweep.hpp).
+struct SweepReport {
+  std::vector<std::string> final;  ///< probes whose last value is a column each
+  std::optional<std::string> peak; ///< the probe whose |value| is watched (and guarded)
+};
+
 /// An independent value of one natural mode (modal_checks:), compared by `strand modes`.
 struct ModalCheckSpec {
   enum class Quantity { period, frequency, omega };
@@ -94,6 +101,7 @@ struct Scenario {
   OutputSettings output;
   std::vector<CheckSpec> checks;
   std::vector<ModalCheckSpec> modal_checks;
+  SweepReport sweep;
   std::vector<TypeUse> types_used;
   /// Keeps the libraries of nested objects (functions inside controllers) loaded.
   std::vector<std::shared_ptr<const void>> libraries;

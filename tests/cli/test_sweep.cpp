@@ -181,6 +181,111 @@ TEST(Sweep, ARunOutgrowingTheManeuverIsStoppedAsGrowing) {
   std::filesystem::remove_all(off);
 }
 
+// The closed loop with its own probes and sweep: block in place of the file's (`block` is
+// YAML text starting with "sweep:", or "" for none), written to `dir`/scenario.yaml.
+std::string scenario_with_sweep_block(const std::filesystem::path& dir, const std::string& block) {
+  std::string text = test::read_file(kClosedLoop);
+  text = text.substr(0, text.find("output:"));
+  text += "output:\n  probes:\n    - {signal: slew.theta1}\n    - {signal: slew.fuel, name: spent}\n"
+          "    - {signal: slew.v, name: tip}\n" + block;
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / "scenario.yaml").string();
+  std::ofstream(file) << text;
+  return file;
+}
+
+std::vector<std::string> fields_of(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream s(line);
+  for (std::string field; std::getline(s, field, ',');) fields.push_back(field);
+  if (!line.empty() && line.back() == ',') fields.emplace_back();  // an empty last field
+  return fields;
+}
+
+// A scenario without `v` and `fuel` probes names what its sweep reports: the columns are its
+// probes' names, and the numbers those of the same signals under the slewing file's names.
+TEST(SweepBlock, TheScenarioNamesTheColumnsItsSweepReports) {
+  const auto dir = fresh_dir("block");
+  const std::string grid = " --set run.t_end=8 --grid controllers.slew.alpha1=0.1:0.3:2 --quiet --out ";
+  const std::string own = scenario_with_sweep_block(dir, "sweep:\n  final: [theta1, spent]\n  peak: tip\n");
+  ASSERT_EQ(strand_cmd("sweep " + own + grid + (dir / "own").string()).code, 0);
+  ASSERT_EQ(strand_cmd("sweep " + kClosedLoop + grid + (dir / "file").string()).code, 0);
+  const auto lines = lines_of(test::read_file((dir / "own" / "sweep.csv").string()));
+  const auto reference = lines_of(test::read_file((dir / "file" / "sweep.csv").string()));
+  ASSERT_EQ(lines.size(), 3u);
+  ASSERT_EQ(reference.size(), 3u);
+  EXPECT_EQ(lines[0],
+            "index,controllers.slew.alpha1,status,stable,largest_real_part,stable_below_cutoff,"
+            "largest_real_part_below_cutoff,theta1,spent,max_abs_tip,max_abs_tip_after,tip_growth,steps,"
+            "newton_iterations,step_cuts,t_reached,reason");
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const auto f = fields_of(lines[i]), g = fields_of(reference[i]);
+    ASSERT_EQ(f.size(), 17u) << lines[i];
+    ASSERT_EQ(g.size(), 16u) << reference[i];
+    EXPECT_EQ(f[2], "ok");
+    for (int k = 0; k < 5; ++k) EXPECT_EQ(f[2 + k], g[2 + k]) << k;  // status and stability
+    EXPECT_GT(std::abs(std::stod(f[7])), 1.0);                       // θ1 near π/2 at t = 8
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(f[8 + k], g[7 + k]) << k;  // fuel, the peaks of v
+    for (int k = 0; k < 5; ++k) EXPECT_EQ(f[12 + k], g[11 + k]) << k;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// Without a sweep: block a sweep reports no probe (and watches none): the same rows without
+// the four columns. --blowup then has nothing to act on: an error.
+TEST(SweepBlock, WithoutTheBlockNoProbeColumns) {
+  const auto dir = fresh_dir("no_block");
+  const std::string plain = scenario_with_sweep_block(dir, "");
+  const std::string grid = " --set run.t_end=8 --grid controllers.slew.alpha1=0.2:0.2:1 --quiet --out ";
+  ASSERT_EQ(strand_cmd("sweep " + plain + grid + (dir / "out").string()).code, 0);
+  ASSERT_EQ(strand_cmd("sweep " + kClosedLoop + grid + (dir / "file").string()).code, 0);
+  const auto lines = lines_of(test::read_file((dir / "out" / "sweep.csv").string()));
+  const auto reference = lines_of(test::read_file((dir / "file" / "sweep.csv").string()));
+  ASSERT_EQ(lines.size(), 2u);
+  ASSERT_EQ(reference.size(), 2u);
+  EXPECT_EQ(lines[0],
+            "index,controllers.slew.alpha1,status,stable,largest_real_part,stable_below_cutoff,"
+            "largest_real_part_below_cutoff,steps,newton_iterations,step_cuts,t_reached,reason");
+  EXPECT_EQ(lines[1].substr(0, 9), "0,0.2,ok,");
+  const auto f = fields_of(lines[1]), g = fields_of(reference[1]);
+  ASSERT_EQ(f.size(), 12u);
+  ASSERT_EQ(g.size(), 16u);
+  for (int k = 0; k < 7; ++k) EXPECT_EQ(f[k], g[k]) << k;
+  for (int k = 7; k < 12; ++k) EXPECT_EQ(f[k], g[k + 4]) << k;  // the same run, steps to reason
+  const Result blowup = strand_cmd("sweep " + plain + " --grid controllers.slew.alpha1=0.2:0.2:1 --blowup 8 --out " +
+                                   (dir / "blowup").string());
+  EXPECT_EQ(blowup.code, 2);
+  EXPECT_NE(blowup.output.find("sweep: {peak: PROBE}"), std::string::npos) << blowup.output;
+  std::filesystem::remove_all(dir);
+}
+
+// The block is validated like every other: a bad key, an unknown probe and a column name the
+// sweep already has are errors naming the file, the line and the key.
+TEST(SweepBlock, ABadBlockIsALocatedError) {
+  const auto dir = fresh_dir("bad_block");
+  auto error_of = [&](const std::string& block) {
+    const std::string file = scenario_with_sweep_block(dir, block);
+    const Result r = strand_cmd("sweep " + file + " --grid controllers.slew.alpha1=0.2:0.2:1 --out " + (dir / "out").string());
+    EXPECT_EQ(r.code, 2) << r.output;
+    return r.output;
+  };
+  const std::string file = (dir / "scenario.yaml").string();
+  const std::string bad_key = error_of("sweep:\n  final: [spent]\n  peek: tip\n");
+  EXPECT_NE(bad_key.find(file + ":"), std::string::npos) << bad_key;
+  EXPECT_NE(bad_key.find(" sweep.peek: unknown key 'peek'; expected one of: final, peak"), std::string::npos) << bad_key;
+  const std::string unknown = error_of("sweep: {peak: v}\n");
+  EXPECT_NE(unknown.find(" sweep.peak: unknown probe 'v'; probes: theta1, spent, tip"), std::string::npos) << unknown;
+  const std::string twice = error_of("sweep: {final: [spent, spent]}\n");
+  EXPECT_NE(twice.find("sweep.final: probe 'spent' is listed twice"), std::string::npos) << twice;
+  // The same file is refused by every command, not only by sweeps.
+  EXPECT_EQ(strand_cmd("validate " + file).code, 2);
+  const std::string clash = strand_cmd("sweep " + scenario_with_sweep_block(dir, "sweep: {final: [steps]}\n") +
+                                       " --set output.probes[1].name=steps --grid controllers.slew.alpha1=0.2:0.2:1 --out " +
+                                       (dir / "out").string()).output;
+  EXPECT_NE(clash.find("sweep.csv would have two columns 'steps'"), std::string::npos) << clash;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Sweep, InterruptKeepsTheFinishedRows) {
   const auto dir = fresh_dir("interrupt");
   const std::string sweep = kClosedLoop + " --set run.t_end=30 --grid controllers.slew.alpha1=0:0.4:20000 --jobs 2 --quiet --out " +

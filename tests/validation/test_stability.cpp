@@ -8,7 +8,9 @@
 #include <cmath>
 #include <complex>
 #include <initializer_list>
+#include <memory>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -31,7 +33,7 @@ Scenario load(const std::vector<std::string>& overrides = {}) {
 StabilityResult analyze(const std::vector<std::string>& overrides, const StabilityOptions& options = {}) {
   Scenario sc = load(overrides);
   System system(sc.model, sc.run.solver);
-  const State s = default_linearization_state(sc, system);
+  const State s = default_linearization_state(system);
   return stability_analysis(system, s.t, s.d, s.v, options);
 }
 
@@ -91,7 +93,7 @@ TEST(Stability, OpenLoopHingeIsAZeroPairAndTheRestAreTheNaturalFrequencies) {
   // into ±√ε·max|λ|), and every other λ is ±iω of the pinned–free beam.
   Scenario sc = load(gains(0, 0, 0));
   System system(sc.model, sc.run.solver);
-  const State s = default_linearization_state(sc, system);
+  const State s = default_linearization_state(system);
   const StabilityResult r = stability_analysis(system, s.t, s.d, s.v, {});
   ASSERT_EQ(r.eigenvalues.size(), 2u * static_cast<std::size_t>(system.size()));
   EXPECT_EQ(r.growth[0], ModeGrowth::zero);
@@ -116,7 +118,7 @@ TEST(Stability, RestStateIsAnEquilibriumAndRotatingItChangesNothing) {
   // beam at θ = 0 (the initial state, where θ0 = θ0' = θ0'' = 0 too).
   Scenario sc = load();
   System system(sc.model, sc.run.solver);
-  const State rest = default_linearization_state(sc, system);
+  const State rest = default_linearization_state(system);
   EXPECT_GT(rest.t, 5.0);
   const State start = system.initial_state();
   const StabilityResult at_rest = stability_analysis(system, rest.t, rest.d, rest.v, {});
@@ -252,6 +254,91 @@ TEST(Stability, VerdictFlipsWhereTheSimulationDoes) {
   std::vector<std::string> o = gains(0.2, 0.2, 0.8);
   o.push_back("run.t_end=16.5");
   EXPECT_GT(envelope_rate(simulate(o), 6, 16.5), 0.03);
+}
+
+// The rest state is the one a controller declares (Controller::rest_state): shadow_beam
+// declares its path's end, the beam turned by θ0(T) about the root from T on.
+TEST(Stability, TheControllersDeclaredRestStateIsTheLinearizationPoint) {
+  Scenario sc = load();
+  const Model& model = sc.model;
+  const std::optional<RestState> declared = model.forces[0].controller->rest_state();
+  ASSERT_TRUE(declared);
+  const int hinge = *model.find_node("beam.start");
+  EXPECT_EQ(declared->pivot, *model.find_dof(hinge, "rz"));
+  EXPECT_EQ(declared->angle, 1.5707963267948966);
+  EXPECT_EQ(declared->from, 5.0);
+  const std::optional<ManeuverEnd> end = find_maneuver_end(model);
+  ASSERT_TRUE(end);
+  EXPECT_EQ(end->controller, "slew");
+  EXPECT_EQ(end->root_node, hinge);
+  EXPECT_EQ(end->root, model.nodes[hinge].name);
+
+  // The linearization point is that rest state one time unit after T, bit for bit.
+  System system(sc.model, sc.run.solver);
+  const State rest = default_linearization_state(system);
+  const State expected = rigidly_rotated_rest_state(system, hinge, 1.5707963267948966, 6.0);
+  EXPECT_EQ(rest.t, 6.0);
+  EXPECT_EQ(rest.d, expected.d);
+  EXPECT_EQ(rest.v, Vector::Zero(system.size()));
+  // The tip (10, 0) is at (0, 10): ux = −10, uy = 10.
+  const int tip = *model.find_node("beam.end");
+  EXPECT_NEAR(rest.d[system.dofs().equation(*model.find_dof(tip, "ux"))], -10.0, 1e-12);
+  EXPECT_NEAR(rest.d[system.dofs().equation(*model.find_dof(tip, "uy"))], 10.0, 1e-12);
+}
+
+/// A controller that only declares a rest state (no force, nothing sensed).
+class RestOnly final : public Controller {
+ public:
+  explicit RestOnly(RestState rest) : rest_(rest) {}
+  const Coupling& coupling() const override { return coupling_; }
+  const std::vector<std::string>& signal_names() const override { return names_; }
+  void evaluate(const ControllerEvaluation&) const override {}
+  std::optional<RestState> rest_state() const override { return rest_; }
+
+ private:
+  RestState rest_;
+  Coupling coupling_;
+  std::vector<std::string> names_;
+};
+
+TEST(Stability, WithoutADeclarationTheInitialStateAndWithTwoAnError) {
+  // A shadow_beam whose path gives no end declares no rest state, though it has a root and
+  // a path: the default point is the initial state at t = 0.
+  Scenario constant = load({"controllers.slew.path={type: constant, value: 0}"});
+  EXPECT_FALSE(constant.model.forces[0].controller->rest_state());
+  EXPECT_FALSE(find_maneuver_end(constant.model));
+  {
+    System system(constant.model, constant.run.solver);
+    const State s = default_linearization_state(system);
+    EXPECT_EQ(s.t, 0.0);
+    EXPECT_EQ(s.d, system.initial_state().d);
+  }
+
+  // Another controller's declaration drives the analysis the same way: turned by π/4 about
+  // the hinge, at t = 2 + 1.
+  const int hinge = *constant.model.find_node("beam.start");
+  const DofId pivot = *constant.model.find_dof(hinge, "rz");
+  constant.model.forces.push_back(
+      {"holder", "rest_only", false, PluginPtr<Controller>(std::make_unique<RestOnly>(RestState{pivot, 0.25 * std::numbers::pi, 2.0}), nullptr)});
+  {
+    System system(constant.model, constant.run.solver);
+    const State s = default_linearization_state(system);
+    EXPECT_EQ(s.t, 3.0);
+    EXPECT_EQ(s.d, rigidly_rotated_rest_state(system, hinge, 0.25 * std::numbers::pi, 3.0).d);
+    EXPECT_EQ(find_maneuver_end(constant.model)->controller, "holder");
+  }
+
+  // Two controllers declaring: which rest is meant? An error naming both.
+  Scenario two = load();
+  two.model.forces.push_back(
+      {"holder", "rest_only", false, PluginPtr<Controller>(std::make_unique<RestOnly>(RestState{pivot, 1.0, 2.0}), nullptr)});
+  System system(two.model, two.run.solver);
+  try {
+    default_linearization_state(system);
+    ADD_FAILURE() << "two declared rest states were accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("slew and holder both declare a rest state"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Stability, CutoffText) {

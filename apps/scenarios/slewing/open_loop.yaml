@@ -53,3 +53,8 @@ output:
     - {signal: slew.M0}
     - {signal: slew.Mc}
     - {signal: slew.fuel}
+# What `strand sweep` reports of each run: the fuel ∫|M| dt at the end, and the transverse
+# tip deflection v across the shadow beam, whose peaks show whether the vibration after the maneuver grows.
+sweep:
+  final: [fuel]
+  peak: v

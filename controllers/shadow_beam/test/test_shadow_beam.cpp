@@ -300,6 +300,23 @@ TEST(ShadowBeamController, CouplingAndSignalNames) {
                                       "M0", "Mc", "fuel"}));
 }
 
+// With its path's end the controller declares the maneuver's rest state: turned by θ0(T)
+// about the root (the node of its root rotation DOF) from T on; without, none.
+TEST(ShadowBeamController, DeclaresTheRestStateAtItsPathsEnd) {
+  const ShadowBeamGains g{.alpha1 = 0.2, .alpha2 = 0.2, .beta_c = 0.3, .inertia = 333.3, .length = 10.0};
+  EXPECT_FALSE(make_controller(g).rest_state());
+  const ShadowBeamController declaring(g, std::make_unique<paths::RestToRestQuintic>(0.0, 1.25, 4.0), kRoot, kTipX,
+                                       kTipY, PathEnd{1.25, 4.0});
+  const std::optional<RestState> rest = declaring.rest_state();
+  ASSERT_TRUE(rest);
+  EXPECT_EQ(rest->pivot, kRoot);
+  EXPECT_EQ(rest->angle, 1.25);
+  EXPECT_EQ(rest->from, 4.0);
+  EXPECT_THROW(ShadowBeamController(g, std::make_unique<paths::RestToRestQuintic>(0.0, 1.25, 4.0), kRoot, kTipX, kTipY,
+                                    PathEnd{std::nan(""), 4.0}),
+               Error);
+}
+
 TEST(ShadowBeamController, EvaluateWritesTheLawWithoutAllocating) {
   const ShadowBeamGains g{.alpha1 = 0.2, .alpha2 = 0.3, .beta_c = 0.4, .inertia = 333.3,
                           .length = 10.0};
