@@ -92,9 +92,9 @@ struct RunTracker {
     for (std::size_t k = 0; k < final_columns.size(); ++k) finals[k] = row[final_columns[k]];
     if (!peak_column) return;
     const double abs_value = std::abs(row[*peak_column]);
-    const std::string abs_name = "|" + peak + "|";
+    const auto abs_name = [&] { return "|" + peak + "|"; };  // for messages only: no string per step
     if (!(abs_value <= blowup))  // NaN too
-      throw BlowUp{abs_name + " = " + format_number(abs_value) + " passed the blow-up bound " + format_number(blowup) +
+      throw BlowUp{abs_name() + " = " + format_number(abs_value) + " passed the blow-up bound " + format_number(blowup) +
                    " at t = " + format_number(t)};
     max_abs = std::max(max_abs, abs_value);
     if (t <= after) {
@@ -102,8 +102,8 @@ struct RunTracker {
       return;
     }
     if (growth_bound > 0.0 && max_before > 0.0 && abs_value > growth_bound * max_before)
-      throw BlowUp{abs_name + " = " + format_number(abs_value) + " passed " + format_number(growth_bound) +
-                   " x the largest " + abs_name + " up to T = " + format_number(after) + " (" +
+      throw BlowUp{abs_name() + " = " + format_number(abs_value) + " passed " + format_number(growth_bound) +
+                   " x the largest " + abs_name() + " up to T = " + format_number(after) + " (" +
                    format_number(max_before) + ") at t = " + format_number(t) +
                    ": the vibration after the maneuver grows"};
     std::optional<double>& half = t <= halfway ? early : late;
