@@ -100,7 +100,7 @@ TEST(ScenarioErrors, UnknownTopLevelKey) {
   EXPECT_EQ(test::scenario_error("modle: {}\n" + kBase),
             "test.yaml:1:1 modle: unknown top-level key 'modle'; expected one of: format_version, plugins, model, "
             "initial_conditions, constraints, loads, controllers, integrator, run, output, checks, modal_checks, "
-            "description");
+            "sweep, description");
 }
 
 TEST(ScenarioErrors, FormatVersionMustBeKnown) {

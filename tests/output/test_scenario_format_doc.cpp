@@ -30,7 +30,8 @@ std::string base_scenario() {
          "run: {t_end: 1, dt: 0.1}\n"
          "output: {every: 1, probes: [{node: beam.end, dof: uy}], vtk: {every: 2}, geometry: {radius: 0.1}}\n"
          "checks: [{name: c, probe: beam.end.uy, expected: 0, abs_tolerance: 1}]\n"
-         "modal_checks: [{mode: 1, expected_period: 1, rel_tolerance: 1}]\n";
+         "modal_checks: [{mode: 1, expected_period: 1, rel_tolerance: 1}]\n"
+         "sweep: {final: [beam.end.uy]}\n";
 }
 
 // Keys of each "### `section`" (or "### top level") table with a "| key |" header.
@@ -111,7 +112,7 @@ TEST(ScenarioFormatDoc, DocumentsEverySectionOfTheLoader) {
        {"top level", "plugins", "model", "model.nodes[]", "model.element_sets[]", "model.element_sets[].line",
         "model.element_sets[].geometry", "initial_conditions[]", "constraints[]", "loads[]", "controllers[]",
         "integrator", "run", "output", "output.probes[]", "output.vtk", "output.geometry", "checks[]",
-        "modal_checks[]"})
+        "modal_checks[]", "sweep"})
     EXPECT_TRUE(sections.count(expected)) << "docs/scenario-format.md has no section ### `" << expected << "`";
 }
 
