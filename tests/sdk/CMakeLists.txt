@@ -1,8 +1,10 @@
 # The plugin SDK as an outside author meets it, and the guide that teaches it (label "sdk"):
 #   ctest --preset release -L sdk
-# sdk_install_and_build_example installs this build to a temporary prefix, builds
-# plugins/example against it with a fresh cmake, runs the example's tests and its scenario.
-# It needs the whole build (cmake --install copies every installed target).
+# sdk_install_and_build_example installs this build to a temporary prefix, compiles every
+# installed header on its own (installed_headers/), builds plugins/example against the prefix
+# with a fresh cmake, runs the example's tests and its two scenarios. It needs the whole build
+# (cmake --install copies every installed target); it compiles some 40 files, hence the
+# generous timeout on a shared machine.
 add_test(NAME sdk_install_and_build_example
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_and_build_example.sh
                  ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work
@@ -11,7 +13,7 @@ add_test(NAME sdk_install_and_build_example
                  "-DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}" "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
                  "-DCMAKE_EXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
                  "-DCMAKE_MODULE_LINKER_FLAGS=${CMAKE_MODULE_LINKER_FLAGS}")
-set_tests_properties(sdk_install_and_build_example PROPERTIES LABELS sdk TIMEOUT 300)
+set_tests_properties(sdk_install_and_build_example PROPERTIES LABELS sdk TIMEOUT 900)
 
 # docs/writing-plugins.md shows the example's files; it must equal what scripts/render-docs makes.
 add_test(NAME sdk_writing_plugins_doc_is_up_to_date
