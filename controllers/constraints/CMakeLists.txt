@@ -1,2 +1,5 @@
 strand_add_kernel_library(strand_constraints SOURCES fixed.cpp prescribed.cpp)
 strand_add_plugin(constraints SOURCES register.cpp LIBRARIES strand_constraints)
+if(STRAND_BUILD_TESTS)
+  strand_add_test(test_constraints SOURCES test/test_constraints.cpp LIBRARIES strand_constraints strand_testing)
+endif()

@@ -1,2 +1,5 @@
 strand_add_kernel_library(strand_loads SOURCES nodal_force.cpp time_functions.cpp)
 strand_add_plugin(loads SOURCES register.cpp LIBRARIES strand_loads)
+if(STRAND_BUILD_TESTS)
+  strand_add_test(test_loads SOURCES test/test_loads.cpp LIBRARIES strand_loads)
+endif()

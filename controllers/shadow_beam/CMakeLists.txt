@@ -1,5 +1,5 @@
 strand_add_kernel_library(strand_shadow_beam SOURCES shadow_beam.cpp)
 strand_add_plugin(shadow_beam SOURCES register.cpp LIBRARIES strand_shadow_beam)
 if(STRAND_BUILD_TESTS)
-  strand_add_test(test_shadow_beam SOURCES test/test_shadow_beam.cpp LIBRARIES strand_shadow_beam strand_paths)
+  strand_add_test(test_shadow_beam SOURCES test/test_shadow_beam.cpp LIBRARIES strand_shadow_beam strand_paths strand_testing)
 endif()

@@ -1,6 +1,6 @@
 strand_add_kernel_library(strand_svq_beam2d SOURCES svq_beam2d.cpp)
 strand_add_plugin(svq_beam2d SOURCES register.cpp LIBRARIES strand_svq_beam2d)
 if(STRAND_BUILD_TESTS)
-  strand_add_test(test_svq_beam2d SOURCES test/test_svq_beam2d.cpp LIBRARIES strand_svq_beam2d)
+  strand_add_test(test_svq_beam2d SOURCES test/test_svq_beam2d.cpp LIBRARIES strand_svq_beam2d strand_testing)
   strand_add_test(test_svq_conserving SOURCES test/test_svq_conserving.cpp LIBRARIES strand_svq_beam2d)
 endif()

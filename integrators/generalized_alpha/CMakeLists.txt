@@ -1,2 +1,5 @@
 strand_add_kernel_library(strand_generalized_alpha SOURCES generalized_alpha.cpp)
 strand_add_plugin(generalized_alpha SOURCES register.cpp LIBRARIES strand_generalized_alpha)
+if(STRAND_BUILD_TESTS)
+  strand_add_test(test_generalized_alpha SOURCES test/test_generalized_alpha.cpp LIBRARIES strand_generalized_alpha)
+endif()

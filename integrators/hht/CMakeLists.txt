@@ -1,2 +1,5 @@
 strand_add_kernel_library(strand_hht SOURCES hht.cpp)
 strand_add_plugin(hht SOURCES register.cpp LIBRARIES strand_hht)
+if(STRAND_BUILD_TESTS)
+  strand_add_test(test_hht SOURCES test/test_hht.cpp LIBRARIES strand_hht)
+endif()

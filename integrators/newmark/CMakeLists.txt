@@ -1,2 +1,5 @@
 strand_add_kernel_library(strand_newmark SOURCES newmark.cpp)
 strand_add_plugin(newmark SOURCES register.cpp LIBRARIES strand_newmark)
+if(STRAND_BUILD_TESTS)
+  strand_add_test(test_newmark SOURCES test/test_newmark.cpp LIBRARIES strand_newmark)
+endif()

@@ -1,2 +1,6 @@
 strand_add_kernel_library(strand_static SOURCES static_solver.cpp)
 strand_add_plugin(static SOURCES register.cpp LIBRARIES strand_static)
+if(STRAND_BUILD_TESTS)
+  strand_add_test(test_static_solver SOURCES test/test_static_solver.cpp LIBRARIES strand_static)
+  strand_add_test(test_static_scenarios SOURCES test/test_static_scenarios.cpp)
+endif()

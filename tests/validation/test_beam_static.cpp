@@ -9,7 +9,8 @@
 //                    the mesh grow.
 //   BeamRigidMotion  a free beam moved rigidly (rotations ψ + 2πk) has zero internal force.
 //   StaticNewton     residual histories of the static solver's load steps.
-//   StaticSolver     failure, line search and a linear problem.
+// The static solver's own tests (failure, line search, a linear problem) are in
+// integrators/static/test.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -540,46 +541,6 @@ TEST(StaticNewton, TipLoadConvergesQuadratically) {
       EXPECT_LT(rho[k + 1] / rho[k], 1e-2) << history(report.residual_norms);
     }
   }
-}
-
-TEST(StaticSolver, FailedStepLeavesTheStateUnchanged) {
-  // k = 10 at once without line search takes more than 3 iterations: the step fails.
-  Scenario scenario = load(kTipLoad, {"integrator.max_iterations=3"});
-  System system(scenario.model, scenario.run.solver);
-  State state = system.initial_state();
-  ASSERT_TRUE(scenario.integrator->start(system, state).converged);
-  const StepReport report = scenario.integrator->step(system, state, 1.0);
-  EXPECT_FALSE(report.converged);
-  EXPECT_NE(report.message.find("did not converge in 3 iterations"), std::string::npos) << report.message;
-  EXPECT_EQ(state.t, 0.0);
-  EXPECT_EQ(state.d.norm(), 0.0);
-}
-
-TEST(StaticSolver, LineSearchCanTakeTheWholeTipLoadInOneStep) {
-  // EA L²/EI = 1e4, the single load step k = 0 → 10: without line search the driver has to
-  // cut it (4 steps); with the natural-monotonicity line search Newton takes it whole
-  // (measured: 20 iterations). Not a general gain: at 1e6 the same line search needs 20
-  // steps where plain Newton needs 4, and it slows the roll-up (docs/validation/beam_static.md).
-  const std::vector<std::string> base = {"run.dt=1", "model.element_sets.beam.A=1e4", "checks=[]"};
-  std::vector<std::string> with_search = base;
-  with_search.push_back("integrator.line_search=true");
-  const Recorded plain = run(kTipLoad, base);
-  const Recorded searched = run(kTipLoad, with_search);
-  EXPECT_GT(plain.report.cuts.size(), 0u);
-  EXPECT_EQ(searched.report.cuts.size(), 0u);
-  EXPECT_EQ(searched.report.steps, 1);
-  EXPECT_GT(searched.report.line_search_cuts, 0);
-  EXPECT_NEAR(searched.at(1.0, "tip_ux"), plain.at(1.0, "tip_ux"), 1e-10);
-  EXPECT_NEAR(searched.at(1.0, "tip_uy"), plain.at(1.0, "tip_uy"), 1e-10);
-}
-
-TEST(StaticSolver, LinearSpringChainInOneUpdate) {
-  // The spring-chain demo solved statically: tip deflection N F / k = 0.04 exactly; a linear
-  // problem is solved by the first update.
-  const Recorded r = run(STRAND_SOURCE_DIR "/apps/scenarios/demo/spring_chain.yaml",
-                         {"integrator={type: static}", "run.dt=5.0", "checks=[]"});
-  EXPECT_NEAR(r.at(5.0, "tip"), 0.04, 1e-15);
-  EXPECT_EQ(r.report.newton_iterations, 1);
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "controllers/paths/rest_to_rest_quintic.hpp"
 #include "controllers/shadow_beam/shadow_beam.hpp"
 #include "core/api/error.hpp"
+#include "sdk/gtest.hpp"
 
 // Counting global allocator, to check that evaluate() does not allocate. Kept out of line
 // so that the compiler does not pair the inlined malloc/free with the standard new/delete.
@@ -327,6 +328,25 @@ TEST(ShadowBeamController, EvaluateWritesTheLawWithoutAllocating) {
   for (int k = 0; k < 10; ++k) EXPECT_EQ(b.signals[k], expected[k]) << k;
   // Fuel signal before any accepted step: trapezoid from (0, I_m|θ0''(0)|) = (0, 0) to t.
   EXPECT_NEAR(b.signals[10], 0.5 * std::abs(law.M) * t, 1e-12 * std::abs(law.M) * t);
+}
+
+TEST(ShadowBeamController, TangentPassesTheSdkCheck) {
+  // The wrapper as strand assembles it: the SDK's check (second-order central differences of
+  // F, every output written, F unchanged by the tangent request) at the law test's random
+  // states, on a quintic slew. The law's six partials are checked more tightly above, with a
+  // fourth-order stencil the SDK check does not use.
+  std::mt19937 rng(20240611);
+  std::uniform_real_distribution<double> time(0.0, 6.0);
+  for (int i = 0; i < 30; ++i) {
+    const RandomCase c = random_case(rng, i);
+    const auto controller = make_controller(c.gains);
+    const sdk::ControllerState state{time(rng),
+                                     {c.state.theta1, c.state.u1, c.state.u2},
+                                     {c.state.theta1_rate, c.state.u1_rate, c.state.u2_rate}};
+    sdk::TangentOptions options;
+    options.step_scale = {1.0, c.gains.length, c.gains.length};  // 1e-6 rad, 1e-6 L
+    EXPECT_CHECK_PASSES(sdk::check_controller_tangent(controller, std::span(&state, 1), options)) << "case " << i;
+  }
 }
 
 TEST(ShadowBeamController, RejectsBadInput) {

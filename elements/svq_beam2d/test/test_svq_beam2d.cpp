@@ -1,5 +1,6 @@
 // Tests of the Simo–Vu-Quoc plane beam elements (two-node SvqBeam2d, three-node SvqBeam2d3).
 #include "elements/svq_beam2d/svq_beam2d.hpp"
+#include "sdk/gtest.hpp"
 
 #include <gtest/gtest.h>
 
@@ -88,23 +89,6 @@ Mat<Beam::num_dofs> mass_matrix(const Beam& beam) {
   return m;
 }
 
-/// Central finite difference of P; step h·L0 for translations and h (rad) for rotations.
-template <class Beam>
-Mat<Beam::num_dofs> finite_difference_tangent(const Beam& beam, const Vec<Beam::num_dofs>& d,
-                                              double h) {
-  constexpr int n = Beam::num_dofs;
-  Mat<n> k_fd;
-  for (int j = 0; j < n; ++j) {
-    const double step = (j % 3 == 2) ? h : h * beam.reference().length;
-    Vec<n> plus = d;
-    Vec<n> minus = d;
-    plus(j) += step;
-    minus(j) -= step;
-    k_fd.col(j) = (internal_force(beam, plus) - internal_force(beam, minus)) / (2.0 * step);
-  }
-  return k_fd;
-}
-
 /// Reference node positions: ends X1, X2 and, for three nodes, the midpoint between them.
 template <class Beam>
 std::vector<Eigen::Vector2d> node_positions(const Eigen::Vector2d& X1, const Eigen::Vector2d& X2) {
@@ -146,8 +130,12 @@ double axial_stiffness(const SvqBeamSection& s) { return s.E * s.A; }
 
 // --- 1. tangent vs finite differences -----------------------------------------------------------
 
+/// The SDK's tangent check (sdk/testing.hpp) at random large motions of randomly placed
+/// elements: central differences with step 1e-6·L0 for translations and 1e-6 rad for
+/// rotations; returns the worst relative error (to the largest entry of K).
 template <class Beam>
 double worst_tangent_error(const SvqBeamSection& section, unsigned seed, int configurations) {
+  constexpr int n = Beam::num_dofs;
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> position(-5.0, 5.0);
   std::uniform_real_distribution<double> orientation(-pi, pi);
@@ -161,15 +149,19 @@ double worst_tangent_error(const SvqBeamSection& section, unsigned seed, int con
     const Eigen::Vector2d X2 = X1 + L0 * Eigen::Vector2d(std::cos(alpha0), std::sin(alpha0));
     const Beam beam(section, MassKind::consistent, X1, X2);
     const double L = beam.reference().length;
-    Vec<Beam::num_dofs> d;
-    for (int j = 0; j < Beam::num_dofs; ++j) {
-      d(j) = (j % 3 == 2) ? 8.0 * unit(rng) : L * unit(rng);  // θ up to ±8 rad, |u| ≤ L0
+    sdk::ElementState state{std::vector<double>(n), std::vector<double>(n, 0.0)};
+    sdk::TangentOptions options;
+    options.step = 1e-6;
+    for (int j = 0; j < n; ++j) {
+      state.d[j] = (j % 3 == 2) ? 8.0 * unit(rng) : L * unit(rng);  // θ up to ±8 rad, |u| ≤ L0
+      options.step_scale.push_back(j % 3 == 2 ? 1.0 : L);
     }
-    const auto k = evaluate(beam, d).k;
-    const auto k_fd = finite_difference_tangent(beam, d, 1e-6);
-    const double error = (k - k_fd).norm() / k.norm();
-    EXPECT_LT(error, 1e-6) << "configuration " << c << "\nK =\n" << k << "\nK_fd =\n" << k_fd;
-    worst = std::max(worst, error);
+    // Entrywise, relative to the largest entry: a bound of 1e-6/(n + 1) implies the former
+    // ||K − K_fd||_F / ||K||_F < 1e-6 (||E||_F <= n max|E_ij|, ||K||_F >= max|K_ij|).
+    options.tolerance = 1e-6 / (n + 1);
+    const sdk::TangentCheck check = sdk::check_element_tangent(beam, std::span(&state, 1), options);
+    EXPECT_TRUE(sdk::passes(check)) << "configuration " << c;
+    worst = std::max(worst, check.worst.relative_error);
   }
   return worst;
 }
@@ -177,7 +169,7 @@ double worst_tangent_error(const SvqBeamSection& section, unsigned seed, int con
 TEST(SvqBeam2dTangent, MatchesCentralFiniteDifferenceAtLargeMotions) {
   const double worst_steel = worst_tangent_error<SvqBeam2d>(kSteel, 20240601u, 25);
   const double worst_unit = worst_tangent_error<SvqBeam2d>(kUnitScale, 777u, 25);
-  std::printf("[ info     ] SvqBeam2d worst ||K-K_fd||/||K||: steel %.3e, unit-scale %.3e\n",
+  std::printf("[ info     ] SvqBeam2d worst max|K-K_fd|/max|K|: steel %.3e, unit-scale %.3e\n",
               worst_steel, worst_unit);
 }
 
@@ -196,7 +188,7 @@ TEST(SvqBeam2dTangent, IsSymmetric) {
 TEST(SvqBeam2d3Tangent, MatchesCentralFiniteDifferenceAtLargeMotions) {
   const double worst_steel = worst_tangent_error<SvqBeam2d3>(kSteel, 99u, 25);
   const double worst_unit = worst_tangent_error<SvqBeam2d3>(kUnitScale, 1234u, 25);
-  std::printf("[ info     ] SvqBeam2d3 worst ||K-K_fd||/||K||: steel %.3e, unit-scale %.3e\n",
+  std::printf("[ info     ] SvqBeam2d3 worst max|K-K_fd|/max|K|: steel %.3e, unit-scale %.3e\n",
               worst_steel, worst_unit);
 }
 
