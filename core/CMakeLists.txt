@@ -6,7 +6,7 @@ add_library(strand_core SHARED
   assembly/assembler.cpp assembly/band_assembly.cpp assembly/system.cpp
   scenario/checks.cpp scenario/output_settings.cpp scenario/geometry_sets.cpp scenario/scenario.cpp scenario/scenario_document.cpp
   output/double_bits.cpp output/frame_output.cpp output/geometry_output.cpp output/result_files.cpp output/vtk_output.cpp
-  run/checkpoint.cpp run/interrupt.cpp run/progress.cpp run/run_driver.cpp run/run_job.cpp
+  run/checkpoint.cpp run/interrupt.cpp run/progress.cpp run/run_driver.cpp run/run_job.cpp run/tangent_check.cpp
   analysis/modal_analysis.cpp analysis/stability.cpp analysis/sweep.cpp
   geometry/polyline_mesh.cpp geometry/tube.cpp
 )

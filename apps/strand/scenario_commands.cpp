@@ -50,6 +50,8 @@ int run_command(const ScenarioArgs& args, const RunCommandOptions& run_options) 
   install_interrupt_handlers();
   const RunReport r = run_job(scenario, out_dir, options);
   if (progress) progress->finish(r);
+  if (r.tangent_check && !quiet && r.tangent_check->passed())
+    std::cout << args.file << ": run.check_tangents: " << r.tangent_check->describe() << "\n";
   if (r.interrupted) {
     std::cerr << "strand: " << args.file << ": " << r.message << "; results so far are in " << out_dir << "\n";
     return kInterrupted;

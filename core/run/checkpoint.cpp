@@ -31,6 +31,31 @@ std::uint32_t crc32(const std::uint8_t* data, std::size_t size) {
 
 std::string system_error(const std::string& what) { return what + ": " + std::strerror(errno); }
 
+// run.check_tangents' result, made once at t = 0: a restarted run reports it as the first did.
+json encode(const TangentCheckReport& c) {
+  return {{"t", double_bits(c.t)}, {"tolerance", double_bits(c.tolerance)}, {"tangents_checked", c.tangents_checked},
+          {"worst_relative_error", double_bits(c.worst_relative_error)}, {"where", c.where}, {"matrix", c.matrix},
+          {"row", c.row}, {"column", c.column}, {"row_dof", c.row_dof}, {"column_dof", c.column_dof},
+          {"analytic", double_bits(c.analytic)}, {"finite_difference", double_bits(c.finite_difference)}};
+}
+
+TangentCheckReport decode_tangent_check(const json& j) {
+  TangentCheckReport c;
+  c.t = double_from_bits(j.at("t"));
+  c.tolerance = double_from_bits(j.at("tolerance"));
+  c.tangents_checked = j.at("tangents_checked").get<int>();
+  c.worst_relative_error = double_from_bits(j.at("worst_relative_error"));
+  c.where = j.at("where").get<std::string>();
+  c.matrix = j.at("matrix").get<std::string>();
+  c.row = j.at("row").get<int>();
+  c.column = j.at("column").get<int>();
+  c.row_dof = j.at("row_dof").get<std::string>();
+  c.column_dof = j.at("column_dof").get<std::string>();
+  c.analytic = double_from_bits(j.at("analytic"));
+  c.finite_difference = double_from_bits(j.at("finite_difference"));
+  return c;
+}
+
 json encode(const LoopState& s) {
   const RunReport& r = s.report;
   json cuts = json::array();
@@ -39,6 +64,14 @@ json encode(const LoopState& s) {
                     {"dt_next", double_bits(c.dt_next)}, {"reason", c.reason}});
   json controllers = json::array();
   for (const auto& c : s.controllers) controllers.push_back(double_bits(c));
+  json report = {{"steps", r.steps},
+                 {"newton_iterations", r.newton_iterations},
+                 {"line_search_cuts", r.line_search_cuts},
+                 {"max_iterations_in_a_step", r.max_iterations_in_a_step},
+                 {"cuts", cuts},
+                 {"error_rejections", r.error_rejections},
+                 {"last_residuals", double_bits(r.last_residuals)}};
+  if (r.tangent_check) report["tangent_check"] = encode(*r.tangent_check);
   return {
       {"state", {{"t", double_bits(s.state.t)},
                  {"d", double_bits(std::span<const double>(s.state.d.data(), s.state.d.size()))},
@@ -48,12 +81,7 @@ json encode(const LoopState& s) {
       {"good_since_cut", s.good_since_cut},
       {"since_record", s.since_record},
       {"recorded_last", s.recorded_last},
-      {"report", {{"steps", r.steps},
-                  {"newton_iterations", r.newton_iterations},
-                  {"line_search_cuts", r.line_search_cuts},
-                  {"max_iterations_in_a_step", r.max_iterations_in_a_step},
-                  {"cuts", cuts},
-                  {"last_residuals", double_bits(r.last_residuals)}}},
+      {"report", report},
       {"checks", double_bits(s.checks)},
       {"integrator", double_bits(s.integrator)},
       {"controllers", controllers},
@@ -85,6 +113,8 @@ LoopState decode(const json& j) {
   for (const json& c : r.at("cuts"))
     s.report.cuts.push_back({double_from_bits(c.at("t")), double_from_bits(c.at("dt_failed")),
                              double_from_bits(c.at("dt_next")), c.at("reason").get<std::string>()});
+  s.report.error_rejections = r.value("error_rejections", 0);  // absent in files of earlier strands
+  if (r.contains("tangent_check")) s.report.tangent_check = decode_tangent_check(r.at("tangent_check"));
   s.report.last_residuals = doubles_from_bits(r.at("last_residuals"));
   s.checks = doubles_from_bits(j.at("checks"));
   s.integrator = doubles_from_bits(j.at("integrator"));

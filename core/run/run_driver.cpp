@@ -4,8 +4,11 @@
 #include <chrono>
 #include <cmath>
 
+#include <cstdio>
+
 #include "core/api/error.hpp"
 #include "core/run/interrupt.hpp"
+#include "core/run/step_control.hpp"
 
 namespace strand {
 
@@ -60,6 +63,12 @@ bool RunReport::checks_passed() const {
 }
 
 namespace {
+
+std::string short_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
 
 // Puts a saved loop state back into the model (after Integrator::start has sized its work
 // vectors): integrator, controllers, linear solver. The driver's own variables are the caller's.
@@ -119,10 +128,16 @@ RunReport run_time_loop(Scenario& scenario, System& system, const LoopOptions& o
     good_since_cut = saved->good_since_cut;
     since_record = saved->since_record;
     recorded_last = saved->recorded_last;
-    report = saved->report;
+    report = saved->report;  // the tangent check's result too (it is made once, at t = 0)
   } else {
     record(sample_probes(scenario, system, state));
     if (options.observer) options.observer(report, state);  // the initial state (steps = 0)
+    if (run.check_tangents) {
+      report.tangent_check = check_tangents(system, state, run.tangent_tolerance);
+      if (!report.tangent_check->passed())
+        report.message = "run.check_tangents: a tangent differs from its finite difference: " +
+                         report.tangent_check->describe();
+    }
   }
   // Returns false (the run stops, its results kept) when the checkpoint cannot be written.
   const auto checkpoint = [&] {
@@ -137,7 +152,15 @@ RunReport run_time_loop(Scenario& scenario, System& system, const LoopOptions& o
     }
     return true;
   };
-  while (end - state.t > 1e-12 * end) {
+  // run.step_control: the state before each step, for the error estimate and a rejection.
+  ErrorControlSettings control;
+  if (run.step_control) {
+    control.relative_tolerance = run.step_control->relative_tolerance;
+    control.absolute_tolerance = run.step_control->absolute_tolerance;
+  }
+  State before;
+  Vector error_work;
+  while (report.message.empty() && end - state.t > 1e-12 * end) {
     if (interrupt_requested()) {
       if (options.checkpoint && !checkpoint()) break;
       report.interrupted = true;
@@ -146,16 +169,21 @@ RunReport run_time_loop(Scenario& scenario, System& system, const LoopOptions& o
     }
     double h = std::min(dt, end - state.t);
     if (end - (state.t + h) < 1e-9 * h) h = end - state.t;
+    if (run.step_control) before = state;
     StepReport step = scenario.integrator->step(system, state, h);
     report.last_residuals = step.residual_norms;
     report.newton_iterations += step.iterations;
     report.line_search_cuts += step.line_search_cuts;
     if (!step.converged) {
+      const std::string where = "at t = " + std::to_string(state.t) + ", step " + std::to_string(report.steps + 1) +
+                                " (dt = " + std::to_string(h) + "): " + step.message;
+      if (run.fixed_step) {
+        report.message = where + "; run.fixed_step is true, so the step is not cut";
+        break;
+      }
       const double next = h / 2.0;
       if (next < run.dt_min) {
-        report.message = "at t = " + std::to_string(state.t) + ", step " + std::to_string(report.steps + 1) +
-                         " (dt = " + std::to_string(h) + "): " + step.message +
-                         "; the step cannot be cut below dt_min = " + std::to_string(run.dt_min);
+        report.message = where + "; the step cannot be cut below dt_min = " + std::to_string(run.dt_min);
         break;
       }
       report.cuts.push_back({state.t, h, next, step.message});
@@ -169,10 +197,24 @@ RunReport run_time_loop(Scenario& scenario, System& system, const LoopOptions& o
                        ": the integrator returned a state with NaN or infinity";
       break;
     }
+    if (run.step_control) {
+      // Too large a local error: the step is redone from the state before with the smaller
+      // step (hht and generalized_alpha recognise that state); at dt_min it is accepted.
+      const double eta = scaled_local_error(before, state, h, control, error_work);
+      const double next = std::clamp(next_step_size(h, eta, control), run.dt_min, run.dt);
+      if (eta > 1.0 && h > run.dt_min) {
+        std::swap(state, before);
+        report.cuts.push_back({state.t, h, next, "local error η = " + short_number(eta) + " > 1"});
+        ++report.error_rejections;
+        dt = next;
+        continue;
+      }
+      dt = next;
+    }
     ++report.steps;
     report.max_iterations_in_a_step = std::max(report.max_iterations_in_a_step, step.iterations);
     system.accept_step(state.t, state.d, state.v, h);
-    if (dt < run.dt && ++good_since_cut >= run.grow_after) {
+    if (!run.step_control && dt < run.dt && ++good_since_cut >= run.grow_after) {
       dt = std::min(run.dt, 2.0 * dt);
       good_since_cut = 0;
     }

@@ -1,22 +1,28 @@
 #pragma once
 // The time loop: steps the integrator from 0 to t_end, cutting the step when Newton fails
-// and growing it back, records probes, and reports what happened.
+// and growing it back (or stopping, with run.fixed_step), or with run.step_control choosing
+// each step from the local error estimate (core/run/step_control.hpp); records probes, and
+// reports what happened. With run.check_tangents the tangents are checked first
+// (core/run/tangent_check.hpp).
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/scenario/checks.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/assembly/system.hpp"
+#include "core/run/tangent_check.hpp"
 
 namespace strand {
 
+/// A step not taken: Newton failed, or (run.step_control) its local error was too large.
 struct StepCut {
   double t = 0.0;        ///< time the failed step started from
   double dt_failed = 0.0;
   double dt_next = 0.0;
-  std::string reason;
+  std::string reason;    ///< Newton's message, or "local error η = ... > 1"
 };
 
 struct RunReport {
@@ -29,7 +35,9 @@ struct RunReport {
   int max_iterations_in_a_step = 0;
   double t_reached = 0.0;
   double stepping_seconds = 0.0;  ///< wall time of the time loop alone
-  std::vector<StepCut> cuts;
+  std::vector<StepCut> cuts;     ///< Newton failures and error rejections, in order
+  int error_rejections = 0;      ///< of the cuts, steps rejected by run.step_control
+  std::optional<TangentCheckReport> tangent_check;  ///< run.check_tangents' result
   std::vector<double> last_residuals;  ///< residual history of the last attempted step
   std::vector<CheckResult> checks;     ///< the scenario's checks on the recorded probes
   bool checks_passed() const;
@@ -48,7 +56,7 @@ std::vector<double> sample_probes(const Scenario& scenario, System& system, cons
 /// have without stopping (core/run/checkpoint.hpp writes it to a file).
 struct LoopState {
   State state;
-  double dt = 0.0;             ///< the step size to try next (less than run.dt after a cut)
+  double dt = 0.0;             ///< the step size to try next (less than run.dt after a cut, or as step control chose)
   int good_since_cut = 0;      ///< accepted steps since the last cut or growth
   int since_record = 0;        ///< accepted steps since the last recorded row
   bool recorded_last = true;   ///< whether the state is the last recorded row

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <optional>
@@ -13,6 +14,19 @@
 namespace strand {
 
 namespace {
+
+nlohmann::json describe_tangent_check(const TangentCheckReport& c) {
+  nlohmann::json j = {{"passed", c.passed()}, {"t", c.t}, {"tolerance", c.tolerance},
+                      {"tangents_checked", c.tangents_checked}, {"summary", c.describe()}};
+  if (c.matrix.empty()) return j;
+  // The worst entry; an infinite error (a tangent not finite) is written as null.
+  j["worst"] = {{"where", c.where}, {"matrix", c.matrix}, {"row", c.row}, {"column", c.column},
+                {"row_dof", c.row_dof}, {"column_dof", c.column_dof}, {"analytic", c.analytic},
+                {"finite_difference", c.finite_difference},
+                {"relative_error", std::isfinite(c.worst_relative_error) ? nlohmann::json(c.worst_relative_error)
+                                                                          : nlohmann::json(nullptr)}};
+  return j;
+}
 
 nlohmann::json describe_run(const Scenario& sc, const System& system, const RunReport& r,
                             const std::string& status, double wall_seconds) {
@@ -37,6 +51,8 @@ nlohmann::json describe_run(const Scenario& sc, const System& system, const RunR
   for (const auto& c : r.cuts)
     cuts.push_back({{"t", c.t}, {"dt_failed", c.dt_failed}, {"dt_next", c.dt_next}, {"reason", c.reason}});
   j["step_cuts"] = cuts;
+  if (sc.run.step_control) j["step_rejections"] = r.error_rejections;  // of the step_cuts, by the local error
+  if (r.tangent_check) j["tangent_check"] = describe_tangent_check(*r.tangent_check);
   j["t_end"] = sc.run.t_end;
   j["t_reached"] = r.t_reached;
   j["wall_seconds"] = wall_seconds;

@@ -1,6 +1,6 @@
 #pragma once
-// Error-controlled step sizes for the Newmark family (newmark, hht, generalized_alpha), to be
-// wired into run_time_loop next to its Newton-failure halving. Not used by the driver yet.
+// Error-controlled step sizes for the Newmark family (newmark, hht, generalized_alpha):
+// run_time_loop (core/run/run_driver.cpp) uses them when the scenario has run.step_control.
 //
 // Local error estimate (Zienkiewicz & Xie 1991): the difference between the integrator's
 // displacement and the third-order Taylor step with a linearly varying acceleration,
@@ -19,11 +19,12 @@
 // before with the smaller Δt: hht and generalized_alpha recognise that state (they keep the
 // last two converged states) and restart from what they kept for it.
 //
-// Wiring into run_time_loop (a proposal): after a converged step, compute η from the state
-// before (a copy kept for the purpose) and after; if η > 1 and Δt > dt_min, restore the copy,
-// record the rejection like a cut (reason "local error η = ..."), and retry with
-// next_step_size(); else accept (accept_step, probes) and continue with next_step_size(),
-// capped by run.dt. Newton failures keep their halving.
+// In run_time_loop: after a converged step, η from the state before (a copy kept for the
+// purpose) and after; if η > 1 and Δt > dt_min, the copy is restored, the rejection recorded
+// like a cut (reason "local error η = ... > 1", RunReport::error_rejections), and the step
+// retried with next_step_size(); else the step is accepted (accept_step, probes) and the
+// next is next_step_size(), kept within [run.dt_min, run.dt]. Newton failures keep their
+// halving; the doubling back after grow_after good steps is the error control's to do.
 #include <algorithm>
 #include <cmath>
 

@@ -69,6 +69,18 @@ ParamSchema run_schema() {
   s.choice("solver", linear_solver_names(), "linear solver").defaults_to(std::string("auto"));
   s.integer("threads", "threads that evaluate and assemble the elements (results do not depend on it)")
       .at_least(1).at_most(256).defaults_to(1L);
+  s.boolean("fixed_step", "a Newton failure stops the run instead of halving the step").defaults_to(false);
+  s.boolean("check_tangents", "compare every element's and controller's tangent with finite differences at t = 0")
+      .defaults_to(false);
+  s.real("tangent_tolerance", "with check_tangents: largest accepted relative error of a tangent entry (default 1e-6)")
+      .positive().optional();
+  return s;
+}
+
+ParamSchema step_control_schema() {
+  ParamSchema s;
+  s.real("relative_tolerance", "local error accepted relative to |d|").positive().defaults_to(1e-4);
+  s.real("absolute_tolerance", "local error accepted where d is near zero").positive().defaults_to(1e-8);
   return s;
 }
 
@@ -544,7 +556,7 @@ class ScenarioBuilder final : public BuildContext {
   }
 
   void build_run() {
-    const Params p = validate(run_schema(), root_["run"], "run");
+    const Params p = validate(run_schema(), root_["run"], "run", {"step_control"});
     sc_.run.t_end = p.real("t_end");
     sc_.run.dt = p.real("dt");
     sc_.run.dt_min = p.has("dt_min") ? p.real("dt_min") : sc_.run.dt / 1024.0;
@@ -559,6 +571,25 @@ class ScenarioBuilder final : public BuildContext {
     sc_.run.grow_after = static_cast<int>(p.integer("grow_after"));
     sc_.run.solver = p.text("solver");
     sc_.run.threads = static_cast<int>(p.integer("threads"));
+    sc_.run.fixed_step = p.boolean("fixed_step");
+    sc_.run.check_tangents = p.boolean("check_tangents");
+    if (p.has("tangent_tolerance")) {
+      if (!sc_.run.check_tangents) throw p.error("tangent_tolerance", "is used only with check_tangents: true");
+      sc_.run.tangent_tolerance = p.real("tangent_tolerance");
+    }
+    const YAML::Node run_block = root_["run"];
+    if (const YAML::Node block = run_block["step_control"]) build_step_control(block, p);
+  }
+
+  // run.step_control: the local error estimate is that of the Newmark family.
+  void build_step_control(const YAML::Node& block, const Params& run) {
+    const Params p = validate(step_control_schema(), block, "run.step_control");
+    if (sc_.run.fixed_step) throw run.error("fixed_step", "cannot be true with run.step_control (which sets the step)");
+    static const std::set<std::string> family = {"newmark", "hht", "generalized_alpha"};
+    if (!family.count(sc_.integrator_type))
+      throw p.error("step control needs an integrator of the Newmark family (newmark, hht, generalized_alpha); "
+                    "this scenario's is '" + sc_.integrator_type + "'");
+    sc_.run.step_control = StepControlSettings{p.real("relative_tolerance"), p.real("absolute_tolerance")};
   }
 
   void build_output() {

@@ -15,6 +15,12 @@
 
 namespace strand {
 
+/// run.step_control: error-controlled step sizes (core/run/step_control.hpp).
+struct StepControlSettings {
+  double relative_tolerance = 1e-4;
+  double absolute_tolerance = 1e-8;
+};
+
 /// How the driver steps through time.
 struct RunSettings {
   double t_end = 0.0;
@@ -23,6 +29,12 @@ struct RunSettings {
   int grow_after = 4;           ///< successful steps before a cut step is doubled back
   std::string solver = "auto";  ///< linear solver name
   int threads = 1;              ///< threads for element evaluation and assembly
+  /// Absent: steps of dt, halved only when Newton fails. Present: the step follows the
+  /// local error estimate, at most dt.
+  std::optional<StepControlSettings> step_control;
+  bool fixed_step = false;        ///< a Newton failure stops the run instead of cutting the step
+  bool check_tangents = false;    ///< compare every tangent with finite differences at t = 0
+  double tangent_tolerance = 1e-6;  ///< largest accepted relative error of a tangent entry
 };
 
 struct ProbeSpec {

@@ -7,3 +7,5 @@ if(STRAND_WITH_MPI)  # the 2-rank test runs mpirun
 endif()
 strand_add_test(test_restart SOURCES test_restart.cpp LIBRARIES strand_core)
 add_dependencies(test_restart strand)
+strand_add_test(test_run_controls SOURCES test_run_controls.cpp LIBRARIES strand_core)
+add_dependencies(test_run_controls strand)

@@ -1,4 +1,5 @@
-# Deliberately broken plugins for the loader tests, in their own directory.
+# Deliberately broken plugins for the loader tests, in their own directory (and bad_tangent,
+# a well-formed plugin with a wrong element tangent, for run.check_tangents).
 function(strand_add_test_plugin name)
   add_library(strand_plugin_${name} MODULE ${name}.cpp)
   target_link_libraries(strand_plugin_${name} PRIVATE strand::core)
@@ -7,7 +8,7 @@ function(strand_add_test_plugin name)
                         BUILD_RPATH "$ORIGIN/../../lib")
   set_property(GLOBAL APPEND PROPERTY STRAND_PLUGINS strand_plugin_${name})
 endfunction()
-foreach(p good bad_abi bad_signature no_abi no_entry throwing duplicate)
+foreach(p good bad_abi bad_signature no_abi no_entry throwing duplicate bad_tangent)
   strand_add_test_plugin(${p})
 endforeach()
 

@@ -6,9 +6,9 @@
 // message and last_residuals, probes.csv holding every accepted step up to the failure.
 // In process: a failed step leaves the state, and what each integrator keeps between steps
 // ((F − P)_n of hht, the auxiliary acceleration of generalized_alpha), as they were. And the
-// error control of core/run/step_control.hpp (not wired into the driver yet): its local error
-// estimate against the true local error, and a driver-like adaptive loop whose rejected steps
-// are redone from the state before.
+// error control of core/run/step_control.hpp: its local error estimate against the true local
+// error, a driver-like adaptive loop whose rejected steps are redone from the state before,
+// and run.step_control in the driver against the closed form of a suddenly loaded oscillator.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -244,7 +244,7 @@ INSTANTIATE_TEST_SUITE_P(Integrators, RetryConsistency,
                          retry_case_name);
 
 // ---------------------------------------------------------------------------------------
-// Error-controlled stepping (core/run/step_control.hpp, not wired into the driver yet).
+// Error-controlled stepping (core/run/step_control.hpp; in the driver as run.step_control).
 
 std::string oscillator(const std::string& integrator) {
   return "format_version: 1\n"
@@ -374,6 +374,92 @@ TEST(AdaptiveStepping, ErrorFallsWithTheToleranceOnTheSlewingOpenLoop) {
     }
     std::printf("\n");
   }
+}
+
+// ---------------------------------------------------------------------------------------
+// run.step_control in run_time_loop.
+
+// A unit oscillator (m = k = 1, ω = 1) at rest, loaded by F = 1 ramped on in 0.01 s at
+// t0 = 5: a quiet spell, then a near-sudden load.
+constexpr double kLoadStart = 5.0, kLoadFull = 5.01;
+
+std::string suddenly_loaded(const std::string& run) {
+  return "format_version: 1\n"
+         "model:\n"
+         "  nodes: [{name: n0, x: 0}, {name: n1, x: 1}]\n"
+         "  element_sets:\n"
+         "    - {name: spring, type: linear_spring, k: 1, connectivity: [[n0, n1]]}\n"
+         "    - {name: mass, type: point_mass, m: 1, connectivity: [[n1]]}\n"
+         "constraints: [{type: fixed, node: n0}, {type: fixed, node: n1, dofs: [uy]}]\n"
+         "loads: [{type: nodal_force, name: push, node: n1, dof: ux, value: 1,\n"
+         "         history: {type: linear_ramp, t0: 5, t1: 5.01}}]\n"
+         "integrator: {type: newmark, beta: 0.25, gamma: 0.5, tolerance: 1.0e-12}\n"
+         "run: " + run + "\n"
+         "output: {probes: [{name: x, node: n1, dof: ux}]}\n";
+}
+
+// The closed form: the response to a ramp a·s from rest is a (s − sin s) (ω = 1), and the
+// load is the difference of two ramps of slope 1/(t1 − t0).
+double suddenly_loaded_x(double t) {
+  const auto ramp = [](double s) { return s > 0.0 ? s - std::sin(s) : 0.0; };
+  return (ramp(t - kLoadStart) - ramp(t - kLoadFull)) / (kLoadFull - kLoadStart);
+}
+
+struct Measured {
+  RunReport report;
+  double max_error = 0.0;  // over the recorded states, against the closed form
+};
+
+Measured measure_suddenly_loaded(const std::string& run) {
+  Scenario sc = test::scenario_from_text(suddenly_loaded(run));
+  System system(sc.model, sc.run.solver);
+  Measured m;
+  m.report = run_time_loop(sc, system, [&](const std::vector<double>& row) {
+    m.max_error = std::max(m.max_error, std::abs(row[1] - suddenly_loaded_x(row[0])));
+  });
+  EXPECT_TRUE(m.report.completed) << m.report.message;
+  return m;
+}
+
+TEST(DriverStepControl, ReachesTheAccuracyOfFixedStepsInFewerSteps) {
+  // Over 0 ≤ t ≤ 17 (the quiet spell, the onset, two periods): the error-controlled run, then
+  // fixed steps halved from 0.2 until they are as accurate; the fixed run takes more steps.
+  const Measured adaptive = measure_suddenly_loaded(
+      "{t_end: 17, dt: 1, step_control: {relative_tolerance: 1.0e-4, absolute_tolerance: 1.0e-6}}");
+  ASSERT_GT(adaptive.report.error_rejections, 0);
+  std::printf("[ driver step control ] rtol 1e-4: %d steps, %d rejected, max |x - exact| %.2e\n", adaptive.report.steps,
+              adaptive.report.error_rejections, adaptive.max_error);
+  bool matched = false;
+  for (double dt = 0.2; dt > 1e-4 && !matched; dt /= 2.0) {
+    const Measured fixed = measure_suddenly_loaded("{t_end: 17, dt: " + std::to_string(dt) + "}");
+    std::printf("[ driver step control ] fixed dt %.6f: %d steps, max |x - exact| %.2e\n", dt, fixed.report.steps,
+                fixed.max_error);
+    if (fixed.max_error > adaptive.max_error) continue;
+    matched = true;
+    EXPECT_LT(adaptive.report.steps, fixed.report.steps);
+  }
+  EXPECT_TRUE(matched) << "no fixed step down to 1e-4 is as accurate as the error-controlled run";
+}
+
+TEST(DriverStepControl, RejectionsAreRecordedAsCutsWithTheirLocalError) {
+  const Measured m = measure_suddenly_loaded("{t_end: 8, dt: 1, step_control: {relative_tolerance: 1.0e-4}}");
+  const RunReport& r = m.report;
+  int rejections = 0;
+  for (const StepCut& c : r.cuts) {
+    if (c.reason.rfind("local error η = ", 0) != 0) continue;
+    ++rejections;
+    EXPECT_LT(c.dt_next, c.dt_failed) << c.reason;
+    EXPECT_NE(c.reason.find(" > 1"), std::string::npos) << c.reason;
+  }
+  EXPECT_EQ(rejections, r.error_rejections);
+  EXPECT_EQ(rejections, static_cast<int>(r.cuts.size()));  // Newton never fails on this linear problem
+  // Before the load nothing moves (η = 0): the quiet spell goes in steps of run.dt = 1, and
+  // the first rejected step is the one over the load's onset.
+  ASSERT_FALSE(r.cuts.empty());
+  EXPECT_DOUBLE_EQ(r.cuts.front().t, kLoadStart);
+  EXPECT_DOUBLE_EQ(r.cuts.front().dt_failed, 1.0);
+  std::printf("[ driver step control ] first rejection: %s, dt %g -> %g\n", r.cuts.front().reason.c_str(),
+              r.cuts.front().dt_failed, r.cuts.front().dt_next);
 }
 
 }  // namespace
