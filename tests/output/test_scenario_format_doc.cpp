@@ -27,7 +27,7 @@ std::string base_scenario() {
          "constraints: [{type: fixed, node: beam.start}]\n"
          "loads: [{type: nodal_force, name: push, node: beam.end, dof: uy, value: 1}]\n"
          "integrator: {type: newmark}\n"
-         "run: {t_end: 1, dt: 0.1}\n"
+         "run: {t_end: 1, dt: 0.1, step_control: {}}\n"
          "output: {every: 1, probes: [{node: beam.end, dof: uy}], vtk: {every: 2}, geometry: {radius: 0.1}}\n"
          "checks: [{name: c, probe: beam.end.uy, expected: 0, abs_tolerance: 1}]\n"
          "modal_checks: [{mode: 1, expected_period: 1, rel_tolerance: 1}]\n";
@@ -110,7 +110,7 @@ TEST(ScenarioFormatDoc, DocumentsEverySectionOfTheLoader) {
   for (const char* expected :
        {"top level", "plugins", "model", "model.nodes[]", "model.element_sets[]", "model.element_sets[].line",
         "model.element_sets[].geometry", "initial_conditions[]", "constraints[]", "loads[]", "controllers[]",
-        "integrator", "run", "output", "output.probes[]", "output.vtk", "output.geometry", "checks[]",
+        "integrator", "run", "run.step_control", "output", "output.probes[]", "output.vtk", "output.geometry", "checks[]",
         "modal_checks[]"})
     EXPECT_TRUE(sections.count(expected)) << "docs/scenario-format.md has no section ### `" << expected << "`";
 }
