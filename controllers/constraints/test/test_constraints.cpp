@@ -55,22 +55,22 @@ class Model final : public BuildContext {
 
 TEST(Fixed, RemovesEveryDofOfTheNodeByDefault) {
   Model model;
-  apply_fixed(sdk::params_from_yaml(fixed_schema(), "{node: a}"), model);
+  fixed_type().apply(sdk::params_from_yaml(fixed_type().schema, "{node: a}"), model);
   EXPECT_EQ(model.fixed, (std::vector<DofId>{0, 1, 2}));
   EXPECT_TRUE(model.prescribed.empty());
 }
 
 TEST(Fixed, RemovesOnlyTheListedDofs) {
   Model model;
-  apply_fixed(sdk::params_from_yaml(fixed_schema(), "{node: a, dofs: [rz, ux]}"), model);
+  fixed_type().apply(sdk::params_from_yaml(fixed_type().schema, "{node: a, dofs: [rz, ux]}"), model);
   EXPECT_EQ(model.fixed, (std::vector<DofId>{2, 0}));
 }
 
 TEST(Fixed, ANodeWithoutThatDofOrWithoutAnyIsAnError) {
   Model model;
-  EXPECT_THROW(apply_fixed(sdk::params_from_yaml(fixed_schema(), "{node: b, dofs: [rz]}"), model), Error);
+  EXPECT_THROW(fixed_type().apply(sdk::params_from_yaml(fixed_type().schema, "{node: b, dofs: [rz]}"), model), Error);
   try {
-    apply_fixed(sdk::params_from_yaml(fixed_schema(), "{node: empty}"), model);
+    fixed_type().apply(sdk::params_from_yaml(fixed_type().schema, "{node: empty}"), model);
     FAIL() << "no error for a node without DOFs";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("node 'empty' has no DOFs to fix"), std::string::npos) << e.what();
@@ -82,8 +82,8 @@ TEST(Prescribed, HandsTheDofItsMotion) {
   Model model;
   // The nested motion is validated against a built-in function type's schema.
   const auto options = sdk::SchemaCheckOptions::for_controller(sdk::schema_lookup(sdk::builtin_registry()));
-  apply_prescribed(
-      sdk::params_from_yaml(prescribed_schema(), "{node: b, dof: uy, motion: {type: constant, value: 1}}", options),
+  prescribed_type().apply(
+      sdk::params_from_yaml(prescribed_type().schema, "{node: b, dof: uy, motion: {type: constant, value: 1}}", options),
       model);
   ASSERT_EQ(model.prescribed.size(), 1u);
   EXPECT_EQ(model.prescribed[0].first, 4);

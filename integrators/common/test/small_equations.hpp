@@ -56,6 +56,7 @@ class SmallEquations final : public Equations {
   double force_roundoff() const override { return 0.0; }  // the plateau test never fires
   void hold_force_roundoff(bool hold) override { hold_ = hold; }
   double reference_extent() const override { return 1.0; }
+  std::string_view refusal() const override { return {}; }  // no element refuses a state here
   void evaluate_algorithmic(double, double, const Vector&, const Vector&, Vector&, const MatrixCoefficients*) override {
     throw std::logic_error("SmallEquations: no energy-momentum stepping");
   }

@@ -50,6 +50,10 @@ strand::StepReport BackwardEuler::step(strand::Equations& equations, strand::Sta
     // tangent of the last evaluation, which only confirms convergence, goes unused; the
     // built-in schemes skip it where they expect the step to end.)
     equations.evaluate(t1, d_, v_, r_, &coefficients, &a_);
+    if (!equations.refusal().empty()) {  // an element cannot evaluate this state: the step fails
+      report.message = std::string(equations.refusal());
+      return report;
+    }
     const double norm = r_.norm();
     report.residual_norms.push_back(norm);
     if (!std::isfinite(norm)) {

@@ -60,6 +60,7 @@ class SmallEquations final : public strand::Equations {
   double force_roundoff() const override { return 0.0; }
   void hold_force_roundoff(bool) override {}
   double reference_extent() const override { return 1.0; }
+  std::string_view refusal() const override { return {}; }  // no element refuses a state here
   // Energy–momentum stepping: not offered (backward Euler never asks).
   void evaluate_algorithmic(double, double, const Vector&, const Vector&, Vector&,
                             const strand::MatrixCoefficients*) override {
