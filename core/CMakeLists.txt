@@ -4,7 +4,7 @@ add_library(strand_core SHARED
   model/model.cpp
   linalg/banded_lu_solver.cpp linalg/cholmod_solver.cpp linalg/dense_lu_solver.cpp linalg/eigen_sparselu_solver.cpp linalg/klu_solver.cpp linalg/linear_solver.cpp linalg/umfpack_solver.cpp
   assembly/assembler.cpp assembly/band_assembly.cpp assembly/energies.cpp assembly/system.cpp assembly/system_elements.cpp assembly/system_energy_momentum.cpp
-  scenario/checks.cpp scenario/output_settings.cpp scenario/geometry_sets.cpp scenario/scenario.cpp scenario/sweep_settings.cpp scenario/scenario_document.cpp
+  scenario/checks.cpp scenario/output_settings.cpp scenario/geometry_sets.cpp scenario/scenario.cpp scenario/scenario_schemas.cpp scenario/sweep_settings.cpp scenario/scenario_document.cpp
   output/double_bits.cpp output/frame_output.cpp output/geometry_output.cpp output/result_files.cpp output/vtk_output.cpp
   run/checkpoint.cpp run/interrupt.cpp run/progress.cpp run/run_driver.cpp run/run_job.cpp run/tangent_check.cpp
   analysis/modal_analysis.cpp analysis/stability.cpp analysis/sweep.cpp
