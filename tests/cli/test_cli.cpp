@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 
 #include "core/plugin/plugin_api.hpp"
 #include "test_support.hpp"
@@ -163,11 +162,16 @@ TEST(Cli, UnknownSubcommandIsAnError) {
 TEST(Cli, VersionIsTheProjectVersionAndThePluginAbi) {
   // The version project() gives in the top CMakeLists.txt, which the build passes to strand.
   const std::string cmake = test::read_file(STRAND_SOURCE_DIR "/CMakeLists.txt");
-  std::smatch project;
-  ASSERT_TRUE(std::regex_search(cmake, project, std::regex(R"(project\(strand VERSION ([0-9.]+))")));
+  // (std::regex is avoided: GCC 12 warns falsely inside it under -O1 with the sanitizers.)
+  const std::string marker = "project(strand VERSION ";
+  const std::size_t at = cmake.find(marker);
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t begin = at + marker.size();
+  const std::string version = cmake.substr(begin, cmake.find_first_not_of("0123456789.", begin) - begin);
+  ASSERT_FALSE(version.empty());
   const Result r = strand_cmd("--version");
   EXPECT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(r.output, "strand " + project[1].str() + " (plugin ABI " + std::to_string(STRAND_ABI_VERSION) + ")\n");
+  EXPECT_EQ(r.output, "strand " + version + " (plugin ABI " + std::to_string(STRAND_ABI_VERSION) + ")\n");
   // With a command after it, --version still only prints the version.
   const Result with_command = strand_cmd("--version validate /nonexistent.yaml");
   EXPECT_EQ(with_command.code, 0) << with_command.output;
